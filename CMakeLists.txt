@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(hump VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Human-like Upper-limb Motion Planner")
+
+# Release with optimisation unless the user asks otherwise (the predecessor shipped -O0).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HUMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(HUMP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Warning flags for every hump target, as an interface library (no global flags).
+add_library(hump_warnings INTERFACE)
+target_compile_options(hump_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<BOOL:${HUMP_WARNINGS_AS_ERRORS}>:-Werror>)
+
+add_subdirectory(src)
+add_subdirectory(apps/hump)
+
+if(HUMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HUMP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,91 @@
+// Forward kinematics and analytic Jacobians of the arm–hand tree (Model/Data split: the
+// Kinematics object is immutable, KinematicsData is a reusable workspace).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string_view>
+#include <vector>
+
+#include "hump/robot/robot_model.hpp"
+
+namespace hump {
+
+/// Named points of the arm and hand. Fingers k = 0, 1, 2 (F1, F2, F3) follow the palm:
+/// key index = kFingerBase + 4k + {0 base, 1 knuckle, 2 distal joint, 3 tip}.
+enum KeyPoint : int {
+  kShoulder = 0,
+  kElbow = 1,
+  kWrist = 2,
+  kPalm = 3,
+  kFingerBase = 4,
+  kKeyPointCount = 16,
+};
+constexpr int finger_point(int finger, int which) { return kFingerBase + 4 * finger + which; }
+enum FingerPoint : int { kBase = 0, kKnuckle = 1, kDistal = 2, kTip = 3 };
+
+/// Name of a key point ("shoulder", "f2_tip", ...).
+std::string_view key_point_name(int key);
+
+/// One frame of the tree. Its transform from the parent is the modified D-H row with
+/// theta = row.theta_offset + coupling * q[joint] (joint < 0: fixed frame).
+struct KinematicFrame {
+  int parent = -1;  ///< -1: the world
+  DhRow row;
+  int joint = -1;
+  double coupling = 1.0;
+};
+
+/// Workspace for one posture: world poses of every frame.
+struct KinematicsData {
+  std::vector<Eigen::Isometry3d> X_WF;
+};
+
+class Kinematics {
+ public:
+  /// Frame layout: 0 = arm base (fixed, X_WB); 1..n = arm frames; then four frames per
+  /// finger (base, knuckle, distal joint, tip) hung on frame n (the palm).
+  explicit Kinematics(const RobotModel& model);
+
+  int dof() const { return dof_; }
+  int arm_dof() const { return arm_dof_; }
+  int frame_count() const { return static_cast<int>(frames_.size()); }
+  const KinematicFrame& frame(int f) const { return frames_[f]; }
+  int palm_frame() const { return arm_dof_; }
+  /// Frame whose origin is the key point.
+  int key_frame(int key) const { return key_frames_[key]; }
+
+  KinematicsData make_data() const;
+  /// World poses of every frame at posture q (rad, size dof()).
+  void forward(const Eigen::VectorXd& q, KinematicsData& data) const;
+
+  /// World position of a key point (m) after forward().
+  Eigen::Vector3d point(const KinematicsData& data, int key) const {
+    return data.X_WF[key_frames_[key]].translation();
+  }
+
+  /// d p_W / d q (3 × dof) of a point rigidly attached to `frame`, at world position p_W.
+  void point_jacobian(const KinematicsData& data, int frame, const Eigen::Vector3d& p_W,
+                      Eigen::Ref<Eigen::Matrix3Xd> J) const;
+  /// Jacobian of a key point (3 × dof).
+  void key_point_jacobian(const KinematicsData& data, int key,
+                          Eigen::Ref<Eigen::Matrix3Xd> J) const {
+    point_jacobian(data, key_frames_[key], point(data, key), J);
+  }
+  /// d u_W / d q (3 × dof) of a unit vector u rigidly attached to `frame` (e.g. a hand axis).
+  void axis_jacobian(const KinematicsData& data, int frame, const Eigen::Vector3d& u_W,
+                     Eigen::Ref<Eigen::Matrix3Xd> J) const;
+
+ private:
+  std::vector<KinematicFrame> frames_;
+  std::vector<std::vector<int>> chains_;  ///< per frame: ancestors with a joint, incl. itself
+  std::vector<int> key_frames_;
+  Eigen::Isometry3d base_pose_ = Eigen::Isometry3d::Identity();
+  int arm_dof_ = 0;
+  int dof_ = 0;
+};
+
+/// The modified D-H transform of one row at joint angle theta (rad).
+Eigen::Isometry3d dh_transform(const DhRow& row, double theta);
+
+}  // namespace hump

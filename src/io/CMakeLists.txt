@@ -1,0 +1,2 @@
+# Sources of the io module.
+target_sources(hump PRIVATE)

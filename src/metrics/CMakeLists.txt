@@ -1,0 +1,2 @@
+# Sources of the metrics module.
+target_sources(hump PRIVATE)

@@ -1,0 +1,124 @@
+#include "hump/robot/kinematics.hpp"
+
+#include <numbers>
+#include <stdexcept>
+
+namespace hump {
+
+namespace {
+constexpr std::string_view kFingerPointNames[4] = {"base", "knuckle", "distal", "tip"};
+constexpr std::string_view kArmPointNames[4] = {"shoulder", "elbow", "wrist", "palm"};
+constexpr std::string_view kFingerNames[3] = {"f1", "f2", "f3"};
+}  // namespace
+
+std::string_view key_point_name(int key) {
+  if (key >= 0 && key < kFingerBase) return kArmPointNames[key];
+  if (key >= kFingerBase && key < kKeyPointCount) {
+    // Static storage: names like "f2_tip" are built once.
+    static const std::vector<std::string> names = [] {
+      std::vector<std::string> out;
+      for (auto f : kFingerNames)
+        for (auto p : kFingerPointNames) out.push_back(std::string(f) + "_" + std::string(p));
+      return out;
+    }();
+    return names[key - kFingerBase];
+  }
+  throw std::out_of_range("key_point_name: no key point " + std::to_string(key));
+}
+
+Eigen::Isometry3d dh_transform(const DhRow& row, double theta) {
+  const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
+  const double ct = std::cos(theta), st = std::sin(theta);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  auto& M = T.matrix();
+  M << ct, -st, 0.0, row.a,             //
+      st * ca, ct * ca, -sa, -sa * row.d,  //
+      st * sa, ct * sa, ca, ca * row.d,    //
+      0.0, 0.0, 0.0, 1.0;
+  return T;
+}
+
+Kinematics::Kinematics(const RobotModel& model)
+    : arm_dof_(model.arm_dof()), dof_(model.dof()) {
+  if (arm_dof_ < 5) throw std::invalid_argument("Kinematics: an arm needs at least 5 joints");
+  // Frame 0: the arm base, fixed in the world.
+  KinematicFrame base;
+  frames_.push_back(base);
+  for (int i = 0; i < arm_dof_; ++i)
+    frames_.push_back({.parent = i, .row = model.arm[i], .joint = i, .coupling = 1.0});
+
+  // Barrett fingers in the palm frame (see reference rows in docs/robot-file.md).
+  const BarrettHand& h = model.hand;
+  const int palm = arm_dof_;
+  const double half_pi = std::numbers::pi / 2.0;
+  for (int k = 0; k < 3; ++k) {
+    const int first = frame_count();
+    frames_.push_back({.parent = palm,
+                       .row = {0.0, h.r[k] * h.Aw, 0.0, -half_pi * h.j[k]},
+                       .joint = h.r[k] != 0.0 ? model.spread_index() : -1,
+                       .coupling = h.r[k]});
+    frames_.push_back({.parent = first,
+                       .row = {half_pi, h.A1, 0.0, h.phi2},
+                       .joint = model.finger_index(k),
+                       .coupling = 1.0});
+    frames_.push_back({.parent = first + 1,
+                       .row = {0.0, h.A2, 0.0, h.phi3},
+                       .joint = model.finger_index(k),
+                       .coupling = h.distal_coupling});
+    frames_.push_back({.parent = first + 2, .row = {-half_pi, h.A3, h.D3, 0.0}});
+  }
+
+  chains_.resize(frames_.size());
+  for (int f = 0; f < frame_count(); ++f) {
+    for (int a = f; a >= 0; a = frames_[a].parent)
+      if (frames_[a].joint >= 0) chains_[f].push_back(a);
+  }
+
+  // Anthropomorphic 7-DOF convention: shoulder = frame 1, elbow = 3, wrist = 5, palm = n.
+  key_frames_ = {1, 3, 5, palm};
+  for (int k = 0; k < 3; ++k)
+    for (int p = 0; p < 4; ++p) key_frames_.push_back(arm_dof_ + 1 + 4 * k + p);
+  base_pose_ = model.X_WB;
+}
+
+KinematicsData Kinematics::make_data() const {
+  KinematicsData d;
+  d.X_WF.assign(frames_.size(), Eigen::Isometry3d::Identity());
+  return d;
+}
+
+void Kinematics::forward(const Eigen::VectorXd& q, KinematicsData& data) const {
+  if (q.size() != dof_)
+    throw std::invalid_argument("Kinematics::forward: posture has " + std::to_string(q.size()) +
+                                " values, expected " + std::to_string(dof_));
+  if (data.X_WF.size() != frames_.size()) data = make_data();
+  data.X_WF[0] = base_pose_;
+  for (int f = 1; f < frame_count(); ++f) {
+    const KinematicFrame& fr = frames_[f];
+    double theta = fr.row.theta_offset;
+    if (fr.joint >= 0) theta += fr.coupling * q[fr.joint];
+    data.X_WF[f] = data.X_WF[fr.parent] * dh_transform(fr.row, theta);
+  }
+}
+
+void Kinematics::point_jacobian(const KinematicsData& data, int frame, const Eigen::Vector3d& p_W,
+                                Eigen::Ref<Eigen::Matrix3Xd> J) const {
+  J.setZero();
+  // A revolute joint about z_a through o_a moves p with z_a × (p − o_a), scaled by the coupling.
+  for (int a : chains_[frame]) {
+    const auto& X = data.X_WF[a];
+    const Eigen::Vector3d z = X.linear().col(2);
+    J.col(frames_[a].joint) += frames_[a].coupling * z.cross(p_W - X.translation());
+  }
+}
+
+void Kinematics::axis_jacobian(const KinematicsData& data, int frame, const Eigen::Vector3d& u_W,
+                               Eigen::Ref<Eigen::Matrix3Xd> J) const {
+  J.setZero();
+  for (int a : chains_[frame]) {
+    const Eigen::Vector3d z = data.X_WF[a].linear().col(2);
+    J.col(frames_[a].joint) += frames_[a].coupling * z.cross(u_W);
+  }
+}
+
+}  // namespace hump

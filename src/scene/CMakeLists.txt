@@ -1,0 +1,2 @@
+# Sources of the scene module.
+target_sources(hump PRIVATE scene.cpp)

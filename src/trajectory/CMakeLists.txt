@@ -1,0 +1,2 @@
+# Sources of the trajectory module.
+target_sources(hump PRIVATE)
