@@ -1,5 +1,6 @@
 #include "hump/robot/hand.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -41,9 +42,9 @@ double barrett_closure_angle(const BarrettHand& h, double width, double theta_ma
     prev = w;
   }
   const double w_hi = barrett_grip_width(h, hi);
-  if (!(width <= w_lo && width >= w_hi))
+  if (!(width > 0.0 && width <= w_lo && width >= w_hi))
     throw std::domain_error("barrett_closure_angle: width " + std::to_string(width) +
-                            " m is outside the hand's grip range [" + std::to_string(w_hi) +
+                            " m is outside the hand's grip range (" + std::to_string(std::max(w_hi, 0.0)) +
                             ", " + std::to_string(w_lo) + "] m");
   for (int it = 0; it < 200 && hi - lo > 1e-14; ++it) {
     const double mid = 0.5 * (lo + hi);
