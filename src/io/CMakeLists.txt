@@ -1,2 +1,3 @@
 # Sources of the io module.
 target_sources(hump PRIVATE)
+target_sources(hump PRIVATE atomic_file.cpp)
