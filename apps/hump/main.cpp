@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   std::vector<hump::cli::Command> commands = {
       hump::cli::add_metrics_command(app),
       hump::cli::add_demo_command(app),
+      hump::cli::add_robot_command(app),
   };
   try {
     app.parse(argc, argv);

@@ -1,0 +1,120 @@
+// The `hump` binary end to end: the demo's outputs agree with the library, the robot
+// summary, and bad arguments give exit code 2 without leaving files behind.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "hump/robot/aros.hpp"
+#include "hump/robot/kinematics.hpp"
+
+namespace hump {
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+};
+
+// Runs the CLI with arguments, capturing stdout (stderr merged) and the exit code.
+CliRun run_cli(const std::string& args) {
+  const std::string cmd = std::string(HUMP_CLI_PATH) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("hump_cli_test_" + name);
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+TEST(CliDemo, WritesATrajectoryThatStartsAtHomeAndEndsAtTheTarget) {
+  const auto dir = fresh_dir("demo");
+  const CliRun r = run_cli("demo -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(dir / "result.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "hump.demo/1");
+  const auto& phase = j["movement"]["phases"][0];
+  const auto& q = phase["q"];
+  const int steps = j["movement"]["timing"]["steps"];
+  ASSERT_EQ(static_cast<int>(q.size()), steps + 1);
+  const RobotModel aros = make_aros(ArmSide::kRight);
+  for (int i = 0; i < aros.dof(); ++i) EXPECT_NEAR(q[0][i].get<double>(), aros.home[i], 1e-12);
+  // The palm column agrees with forward kinematics of the joint column.
+  const Kinematics kin(aros);
+  KinematicsData d = kin.make_data();
+  Eigen::VectorXd last(aros.dof());
+  for (int i = 0; i < aros.dof(); ++i) last[i] = q[steps][i].get<double>();
+  kin.forward(last, d);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_NEAR(phase["palm"][steps][a].get<double>(), kin.point(d, kPalm)[a], 1e-12);
+  // Rest to rest, within the speed limits, and a single bell-shaped unit.
+  for (int i = 0; i < aros.dof(); ++i) {
+    EXPECT_NEAR(phase["qd"][0][i].get<double>(), 0.0, 1e-12);
+    EXPECT_NEAR(phase["qd"][steps][i].get<double>(), 0.0, 1e-12);
+    EXPECT_LE(j["movement"]["timing"]["peak_velocity"][i].get<double>(), aros.omega_max[i]);
+    EXPECT_LE(j["movement"]["timing"]["peak_acceleration"][i].get<double>(), aros.alpha_max[i]);
+  }
+  EXPECT_EQ(j["movement"]["measures"]["nmu"], 1);
+  EXPECT_GT(j["movement"]["measures"]["njs"].get<double>(), 18.9);
+  EXPECT_LT(j["movement"]["measures"]["njs"].get<double>(), 30.0);
+
+  // `hump metrics` on the written palm path reproduces the measures in the result.
+  const CliRun m = run_cli("metrics " + (dir / "hand_path.csv").string());
+  ASSERT_EQ(m.exit_code, 0) << m.out;
+  const nlohmann::json mj = nlohmann::json::parse(m.out);
+  EXPECT_NEAR(mj["njs"].get<double>(), j["movement"]["measures"]["njs"].get<double>(), 1e-9);
+  EXPECT_EQ(mj["nmu"], j["movement"]["measures"]["nmu"]);
+}
+
+TEST(CliDemo, BadTargetIsInvalidInputAndWritesNothing) {
+  const auto dir = fresh_dir("demo_bad");
+  CliRun r = run_cli("demo -o " + dir.string() + " --to 1 2 3");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("expected 11"), std::string::npos) << r.out;
+  r = run_cli("demo -o " + dir.string() + " --to 500 0 0 0 0 0 0 0 0 0 0");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("joint 1"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+  r = run_cli("demo --robot /no/such/robot.yaml -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
+TEST(CliRobot, PrintsKeyPointsAndSpheres) {
+  const CliRun r = run_cli("robot --spheres");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["key_points"]["palm"][0].get<double>(), -0.222, 1e-3);
+  EXPECT_EQ(j["sphere_count"].get<int>(), static_cast<int>(j["spheres"].size()));
+  EXPECT_GT(j["sphere_count"].get<int>(), 15);
+  // The file and the built-in model print the same.
+  const CliRun f = run_cli(std::string("robot --spheres --robot ") + HUMP_SOURCE_DIR + "/robots/aros.yaml");
+  ASSERT_EQ(f.exit_code, 0) << f.out;
+  const nlohmann::json jf = nlohmann::json::parse(f.out);
+  EXPECT_EQ(jf["sphere_count"], j["sphere_count"]);
+  EXPECT_NEAR(jf["key_points"]["palm"][1].get<double>(), j["key_points"]["palm"][1].get<double>(), 1e-12);
+}
+
+TEST(Cli, UnknownSubcommandAndOptionsAreInvalidInput) {
+  EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_cli("demo --no-such-option").exit_code, 2);
+  EXPECT_EQ(run_cli("robot --arm middle").exit_code, 2);
+  EXPECT_EQ(run_cli("--help").exit_code, 0);
+}
+
+}  // namespace
+}  // namespace hump
