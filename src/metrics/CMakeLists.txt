@@ -1,2 +1,2 @@
 # Sources of the metrics module.
-target_sources(hump PRIVATE)
+target_sources(hump PRIVATE hand_path.cpp measures.cpp)

@@ -69,8 +69,11 @@ TEST(CollisionSpheres, RespectTheInflationRule) {
     }
     EXPECT_GE(count, 2) << c.name;
   }
-  for (const auto& s : spheres)
-    if (s.link == "palm") EXPECT_LE(s.radius, m.palm_sphere_radius + 1e-12);
+  for (const auto& s : spheres) {
+    if (s.link == "palm") {
+      EXPECT_LE(s.radius, m.palm_sphere_radius + 1e-12);
+    }
+  }
 }
 
 TEST(CollisionSpheres, CapsuleAxesAreRigid) {

@@ -33,12 +33,23 @@ class InputError : public std::runtime_error {
 
   static std::string format(const std::string& file, int line, int column,
                             const std::string& field, const std::string& what) {
+    // Appends only: GCC 12 warns falsely (-Wrestrict, bug 105329) on `"literal" + string`.
     std::string out = file;
-    if (line > 0) out += ":" + std::to_string(line);
-    if (column > 0) out += ":" + std::to_string(column);
+    if (line > 0) {
+      out += ':';
+      out += std::to_string(line);
+    }
+    if (column > 0) {
+      out += ':';
+      out += std::to_string(column);
+    }
     out += ": ";
-    if (!field.empty()) out += field + ": ";
-    return out + what;
+    if (!field.empty()) {
+      out += field;
+      out += ": ";
+    }
+    out += what;
+    return out;
   }
 
  private:
