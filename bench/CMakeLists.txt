@@ -2,3 +2,5 @@ find_package(benchmark REQUIRED)
 # Benchmarks are programs, not tests: run them by hand (see docs/performance.md).
 add_executable(hump_bench_kinematics kinematics_bench.cpp)
 target_link_libraries(hump_bench_kinematics PRIVATE hump::hump hump_warnings benchmark::benchmark benchmark::benchmark_main)
+add_executable(hump_bench_trajectory trajectory_bench.cpp)
+target_link_libraries(hump_bench_trajectory PRIVATE hump::hump hump_warnings benchmark::benchmark benchmark::benchmark_main)
