@@ -16,3 +16,18 @@ endfunction()
 foreach(module robot scene trajectory metrics io cli)
   add_subdirectory(${module})
 endforeach()
+
+# hump_add_slow_run(NAME <name> TARGET <test executable> CASES <n> SEED <s>): the same
+# seeded property binary with many more cases and another seed, labelled `slow` (not part of
+# the default run; `scripts/test --slow` includes it).
+function(hump_add_slow_run)
+  cmake_parse_arguments(S "" "NAME;TARGET;CASES;SEED" "" ${ARGN})
+  add_test(NAME ${S_NAME} COMMAND ${S_TARGET})
+  set_tests_properties(${S_NAME} PROPERTIES LABELS slow TIMEOUT 3600
+    ENVIRONMENT "HUMP_PROPERTY_CASES=${S_CASES};HUMP_PROPERTY_SEED=${S_SEED}")
+endfunction()
+
+hump_add_slow_run(NAME slow_jacobians TARGET robot_kinematics_test CASES 20000 SEED 1)
+hump_add_slow_run(NAME slow_sphere_cover TARGET robot_collision_test CASES 5000 SEED 2)
+hump_add_slow_run(NAME slow_trajectory_properties TARGET trajectory_property_test CASES 200000 SEED 3)
+hump_add_slow_run(NAME slow_metrics_properties TARGET metrics_property_test CASES 5000 SEED 4)

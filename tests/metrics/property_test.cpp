@@ -12,18 +12,14 @@
 
 #include "hump/io/csv.hpp"
 #include "hump/metrics/measures.hpp"
+#include "../support/property_env.hpp"
 #include "synthetic_paths.hpp"
 
 namespace hump {
 namespace {
 
-int env_int(const char* name, int fallback) {
-  const char* value = std::getenv(name);
-  return value != nullptr ? std::atoi(value) : fallback;
-}
-
-const int kCases = env_int("HUMP_PROPERTY_CASES", 200);
-const auto kSeed = static_cast<std::uint64_t>(env_int("HUMP_PROPERTY_SEED", 20240611));
+const int kCases = test::property_cases(200);
+const auto kSeed = static_cast<std::uint64_t>(test::property_seed());
 
 class Random {
  public:

@@ -4,6 +4,7 @@
 
 #include <random>
 
+#include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/collision.hpp"
@@ -32,9 +33,10 @@ TEST(CollisionSpheres, CoverEveryCapsuleAndThePalmBox) {
     const Kinematics kin(m);
     const auto spheres = make_collision_spheres(m, kin);
     KinematicsData d = kin.make_data();
-    std::mt19937 rng(17);
+    std::mt19937 rng(test::property_seed(17));
     std::uniform_real_distribution<double> u01(0.0, 1.0), u11(-1.0, 1.0);
-    for (int trial = 0; trial < 200; ++trial) {
+    const int trials = test::property_cases(200);
+    for (int trial = 0; trial < trials; ++trial) {
       kin.forward(test::random_posture(m, rng), d);
       for (const CapsuleLink& c : m.shapes.capsules) {
         const auto [a, b] = capsule_axis(kin, d, c);

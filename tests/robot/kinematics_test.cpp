@@ -5,6 +5,7 @@
 #include <numbers>
 #include <random>
 
+#include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/collision.hpp"
@@ -115,10 +116,11 @@ TEST_P(JacobianTest, AllPointsAxesAndSpheresMatchFiniteDifferences) {
   const auto spheres = make_collision_spheres(m, kin);
   KinematicsData d = kin.make_data(), dp = kin.make_data(), dm = kin.make_data();
   Eigen::Matrix3Xd J(3, m.dof());
-  std::mt19937 rng(2026);
+  std::mt19937 rng(test::property_seed(2026));
   const double h = 1e-6, tol = 1e-6;
   double worst = 0.0;
-  for (int trial = 0; trial < 1000; ++trial) {
+  const int trials = test::property_cases(1000);
+  for (int trial = 0; trial < trials; ++trial) {
     const Eigen::VectorXd q = test::random_posture(m, rng);
     kin.forward(q, d);
     // Numerical derivative of a function of the posture, column by column.

@@ -9,6 +9,7 @@
 
 #include "hump/trajectory/phase.hpp"
 #include "hump/trajectory/timing.hpp"
+#include "../support/property_env.hpp"
 #include "trajectory_test_util.hpp"
 
 namespace hump {
@@ -18,13 +19,8 @@ using test::derivatives_match_fd;
 using test::max_abs_diff;
 using test::RandomJoints;
 
-long env_or(const char* name, long fallback) {
-  const char* v = std::getenv(name);
-  return v ? std::strtol(v, nullptr, 10) : fallback;
-}
-
-int case_count() { return static_cast<int>(env_or("HUMP_PROPERTY_CASES", 1000)); }
-unsigned seed() { return static_cast<unsigned>(env_or("HUMP_PROPERTY_SEED", 20240611)); }
+int case_count() { return test::property_cases(1000); }
+unsigned seed() { return test::property_seed(); }
 
 // Scale of the k-th derivative of a direct movement: the terms of (22) divided by T^k.
 double bc_scale(const JointState& a, const JointState& b, double T, int k) {
