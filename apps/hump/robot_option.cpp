@@ -1,5 +1,6 @@
 #include "robot_option.hpp"
 
+#include "hump/io/input_error.hpp"
 #include "hump/io/robot_file.hpp"
 #include "hump/robot/aros.hpp"
 
@@ -7,13 +8,16 @@ namespace hump::cli {
 
 void add_robot_options(CLI::App& app, RobotChoice& choice) {
   app.add_option("--robot", choice.file, "Robot file (YAML, docs/robot-file.md); default: built-in ARoS");
-  app.add_option("--arm", choice.arm, "Which arm of the robot file: right or left")
-      ->check(CLI::IsMember({"right", "left"}));
+  app.add_option("--arm", choice.arm,
+                 "Arm to use: right or left (built-in ARoS: right by default; a robot file with "
+                 "several arms needs it)");
 }
 
 RobotModel load_robot(const RobotChoice& choice) {
   if (!choice.file.empty()) return read_robot_file(choice.file, choice.arm);
-  return make_aros(choice.arm == "left" ? ArmSide::kLeft : ArmSide::kRight);
+  if (choice.arm.empty() || choice.arm == "right") return make_aros(ArmSide::kRight);
+  if (choice.arm == "left") return make_aros(ArmSide::kLeft);
+  throw InputError("--arm", 0, 0, "", "found \"" + choice.arm + "\", expected right or left");
 }
 
 }  // namespace hump::cli

@@ -10,7 +10,9 @@ namespace hump::cli {
 
 struct RobotChoice {
   std::string file;           ///< empty: the built-in ARoS model
-  std::string arm = "right";  ///< "right" or "left"
+  /// Arm of a multi-arm robot file ("right", "left"); empty: the built-in model's right arm,
+  /// or a robot file without `arms:`.
+  std::string arm;
 };
 
 void add_robot_options(CLI::App& app, RobotChoice& choice);

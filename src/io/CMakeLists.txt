@@ -1,3 +1,5 @@
 # Sources of the io module.
-target_sources(hump PRIVATE)
+target_sources(hump PRIVATE csv.cpp)
 target_sources(hump PRIVATE atomic_file.cpp)
+# Robot and scene readers (typed YAML getters in yaml_reader, poses in yaml_geometry).
+target_sources(hump PRIVATE yaml_reader.cpp yaml_geometry.cpp robot_file.cpp scene_file.cpp)

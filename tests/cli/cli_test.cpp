@@ -102,11 +102,15 @@ TEST(CliRobot, PrintsKeyPointsAndSpheres) {
   EXPECT_EQ(j["sphere_count"].get<int>(), static_cast<int>(j["spheres"].size()));
   EXPECT_GT(j["sphere_count"].get<int>(), 15);
   // The file and the built-in model print the same.
-  const CliRun f = run_cli(std::string("robot --spheres --robot ") + HUMP_SOURCE_DIR + "/robots/aros.yaml");
+  const CliRun f = run_cli(std::string("robot --spheres --arm right --robot ") + HUMP_SOURCE_DIR + "/robots/aros.yaml");
   ASSERT_EQ(f.exit_code, 0) << f.out;
   const nlohmann::json jf = nlohmann::json::parse(f.out);
   EXPECT_EQ(jf["sphere_count"], j["sphere_count"]);
   EXPECT_NEAR(jf["key_points"]["palm"][1].get<double>(), j["key_points"]["palm"][1].get<double>(), 1e-12);
+  // A file with several arms needs --arm: invalid input, with the choices in the message.
+  const CliRun none = run_cli(std::string("robot --robot ") + HUMP_SOURCE_DIR + "/robots/aros.yaml");
+  EXPECT_EQ(none.exit_code, 2) << none.out;
+  EXPECT_NE(none.out.find("right"), std::string::npos) << none.out;
 }
 
 TEST(Cli, UnknownSubcommandAndOptionsAreInvalidInput) {

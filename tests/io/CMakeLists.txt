@@ -1,1 +1,6 @@
 # Tests of the io module.
+# Robot and scene readers, their YAML helpers and the bad-input corpus (tests/data/bad/).
+hump_add_test(NAME io_readers_test LABEL unit
+  SOURCES test_yaml_reader.cpp test_robot_file.cpp test_scene_file.cpp test_bad_inputs.cpp)
+# The YAML helper tests use yaml_reader.hpp directly.
+target_link_libraries(io_readers_test PRIVATE yaml-cpp)

@@ -1,0 +1,2 @@
+# Bad robot file, case "empty": nothing but comments.
+#

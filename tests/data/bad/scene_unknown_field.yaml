@@ -1,0 +1,20 @@
+# Bad scene file, case "unknown_field": a misspelt field name
+# (the minimal valid file tests/io/data/scene_minimal.yaml with this one defect)
+units: {length: mm, angle: deg}
+objects:
+  - name: table
+    position: [-800, 0, 850]
+    shape: {type: box, size: [900, 2000, 100]}
+    support: true
+  - name: bottle
+    position: [-600, 300, 1000]
+    quaternion: [1, 0, 0, 0]
+    shape: {type: cylinder, radius: 46, height: 198}
+  - name: ball
+    postion: [-600, -300, 920]
+    euler_zyx: [0, 0, 0]
+    shape: {type: sphere, radius: 20}
+targets:
+  - name: grasp
+    position: [-600, 300, 1000]
+    euler_zyx: [0, -90, 0]

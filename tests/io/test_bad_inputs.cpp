@@ -1,0 +1,192 @@
+// The hostile-input corpus tests/data/bad/: one file per error case, each the minimal valid
+// file of tests/io/data/ with one defect. Every case is checked for its line, column, field
+// and message; every file must raise InputError (and nothing else) through its reader.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "hump/io/input_error.hpp"
+#include "hump/io/robot_file.hpp"
+#include "hump/io/scene_file.hpp"
+
+namespace hump {
+namespace {
+
+const std::string kBadDir = std::string(HUMP_SOURCE_DIR) + "/tests/data/bad/";
+const std::string kDataDir = std::string(HUMP_SOURCE_DIR) + "/tests/io/data/";
+
+// The generic reader a corpus file targets, by its name's prefix.
+void read_by_prefix(const std::string& path) {
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (name.starts_with("robot_"))
+    read_robot_file(path);
+  else if (name.starts_with("scene_"))
+    read_scene_file(path);
+  else
+    FAIL() << name << ": corpus files must start with robot_ or scene_";
+}
+
+struct BadCase {
+  const char* name;  // file tests/data/bad/<name>.yaml
+  int line;
+  int column;
+  const char* field;
+  const char* message;  // a substring of what()
+};
+
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, ReportsLineFieldAndMessage) {
+  const BadCase& c = GetParam();
+  const std::string path = kBadDir + c.name + ".yaml";
+  try {
+    read_by_prefix(path);
+    FAIL() << c.name << ": no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(e.line(), c.line) << e.what();
+    EXPECT_EQ(e.column(), c.column) << e.what();
+    EXPECT_EQ(e.field(), c.field) << e.what();
+    EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+    // The DESIGN.md format: FILE:LINE:COL: ...
+    const std::string prefix =
+        path + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": ";
+    EXPECT_TRUE(std::string(e.what()).starts_with(prefix)) << e.what();
+  }
+}
+
+// clang-format off
+const BadCase kCases[] = {
+  // --- YAML level ---
+  {"scene_syntax_error", 8, 5, "", "YAML syntax error (end of map flow not found)"},
+  {"robot_syntax_error", 13, 3, "", "YAML syntax error (illegal block entry)"},
+  {"robot_leading_comma", 3, 1, "", "YAML syntax error (unexpected ',')"},
+  {"scene_empty", 1, 1, "", "found an empty document, expected a scene"},
+  {"robot_empty", 1, 1, "", "found an empty document, expected a robot"},
+  {"scene_multiple_documents", 21, 1, "", "found a second YAML document"},
+  {"scene_not_a_map", 3, 1, "", "found a sequence of 2 items, expected a scene: a map"},
+  // --- fields ---
+  {"scene_missing_field", 9, 5, "objects[1].position", "missing field, expected 3 numbers [x, y, z]"},
+  {"robot_missing_field", 10, 5, "joints[1].d", "missing field, expected a length in mm"},
+  {"robot_missing_hand_joint", 26, 5, "hand.joints.f3", "missing field"},
+  {"scene_unknown_field", 14, 5, "objects[2].postion", "unknown field \"postion\" (did you mean \"position\"?)"},
+  {"robot_unknown_field", 5, 1, "max_velocty", "(did you mean \"max_velocity\"?), expected one of name, arms"},
+  {"scene_unknown_top_level", 17, 1, "targts", "(did you mean \"targets\"?), expected one of objects or targets"},
+  {"robot_units_typo", 4, 21, "units.angel", "(did you mean \"angle\"?), expected one of length or angle"},
+  {"scene_duplicate_key", 15, 5, "objects[2].position", "found the field a second time (first at line 14)"},
+  {"scene_null_value", 10, 5, "objects[1].position", "found nothing, expected 3 numbers"},
+  // --- types ---
+  {"scene_wrong_type_map", 6, 15, "objects[0].position", "found a map, expected 3 numbers [x, y, z]"},
+  {"scene_wrong_type_scalar", 17, 10, "targets", "found \"grasp\", expected a sequence of targets"},
+  {"robot_wrong_type", 7, 7, "base", "found a sequence of 3 items, expected a map with a pose"},
+  {"scene_string_for_number", 12, 37, "objects[1].shape.radius", "found \"abc\", expected a length in mm"},
+  {"scene_quoted_number", 12, 37, "objects[1].shape.radius", "found the string \"46\", expected a length"},
+  {"robot_quoted_number", 6, 19, "max_acceleration", "found the string \"10\", expected an angular acceleration in deg/s^2"},
+  {"scene_bad_bool", 8, 14, "objects[0].support", "found \"maybe\", expected true or false"},
+  {"scene_wrong_length", 7, 30, "objects[0].shape.size", "found a sequence of 2 items, expected 3 numbers"},
+  {"robot_too_few_joints", 9, 3, "joints", "found a sequence of 4 items, expected a sequence of 5 to 16 arm joints"},
+  {"scene_bad_units", 3, 17, "units.length", "found \"inch\", expected a length unit: m or mm"},
+  // --- numbers ---
+  {"scene_nan", 10, 22, "objects[1].position[1]", "found .nan (not a number), expected a finite length"},
+  {"robot_nan", 21, 9, "hand.barrett.D3", "found .nan (not a number)"},
+  {"scene_infinity", 16, 35, "objects[2].shape.radius", "found .inf (infinite), expected a finite length"},
+  {"scene_huge_number", 14, 28, "objects[2].position[2]", "found 1e300, expected a length in mm within [-100000, 100000]"},
+  {"robot_huge_length", 11, 27, "joints[2].d", "found 1e300, expected a length in mm within [-100000, 100000]"},
+  {"scene_overflow", 14, 28, "objects[2].position[2]", "found 1e999 (beyond the range of a double)"},
+  {"scene_negative_size", 7, 36, "objects[0].shape.size[1]", "found -2000, expected a length in mm within (0, 100000]"},
+  {"scene_zero_radius", 16, 35, "objects[2].shape.radius", "found 0, expected a length in mm within (0, 100000]"},
+  {"robot_negative_radius", 33, 55, "shapes.capsules[1].radius", "found -50, expected a length in mm within (0, 100000]"},
+  {"robot_zero_velocity", 5, 15, "max_velocity", "found 0, expected an angular velocity in deg/s within (0, 1800]"},
+  {"robot_sphere_inflation", 37, 21, "shapes.sphere_inflation", "found 0.9, expected a number within (1, 10]"},
+  {"robot_bad_finger_sign", 25, 13, "hand.barrett.r[1]", "found 2, expected -1, 0 or 1"},
+  // --- geometry ---
+  {"scene_non_unit_quaternion", 11, 17, "objects[1].quaternion", "found a quaternion of norm 1.00499, expected a unit quaternion [w, x, y, z] (|norm - 1| <= 1e-06)"},
+  {"scene_both_orientations", 12, 16, "objects[1].euler_zyx", "found both quaternion and euler_zyx"},
+  {"scene_target_no_orientation", 18, 5, "targets[0]", "missing orientation, expected a quaternion [w, x, y, z] or euler_zyx"},
+  {"scene_matrix_not_rotation", 19, 13, "targets[0].matrix", "not a rotation (max |R^T R - I| = 3, det = 2)"},
+  {"robot_base_not_rotation", 7, 16, "base.matrix", "not a rotation"},
+  {"scene_unknown_shape", 16, 19, "objects[2].shape.type", "found \"sphre\" (did you mean \"sphere\"?), expected a shape type: box, cylinder or sphere"},
+  {"scene_field_of_other_shape", 16, 47, "objects[2].shape.height", "found the field height in a sphere, expected only type and radius"},
+  {"scene_radius_and_diameter", 12, 51, "objects[1].shape.diameter", "found both radius and diameter"},
+  // --- names ---
+  {"scene_duplicate_names", 13, 11, "objects[2].name", "found \"bottle\" again (first at line 9), expected a unique object name"},
+  {"scene_empty_name", 13, 11, "objects[2].name", "found an empty string, expected a non-empty object name"},
+  {"robot_duplicate_capsule", 33, 14, "shapes.capsules[1].name", "found \"upper_arm\" again (first at line 32)"},
+  {"robot_unknown_key_point", 33, 40, "shapes.capsules[1].to", "found \"wirst\" (did you mean \"wrist\"?), expected a key point: shoulder, elbow"},
+  {"robot_arm_not_chosen", 38, 3, "arms", "found arms right and left and no arm chosen"},
+  // --- joints ---
+  {"robot_inverted_limits", 11, 37, "joints[2].min", "found min 140 deg > max -90 deg, expected min <= max"},
+  {"robot_home_outside_limits", 9, 57, "joints[0].home", "found -160 deg, expected a home angle within the joint limits [-150, 90] deg"},
+  {"robot_missing_velocity", 8, 5, "joints[0].max_velocity", "missing field, expected an angular velocity in deg/s"},
+  {"robot_capsule_end_before_start", 32, 69, "shapes.capsules[0].end", "found end 0.2 before start, expected start <= end"},
+};
+// clang-format on
+
+INSTANTIATE_TEST_SUITE_P(Corpus, BadInput, ::testing::ValuesIn(kCases),
+                         [](const auto& test) { return std::string(test.param.name); });
+
+TEST(BadInputCorpus, EveryFileRaisesInputErrorThroughItsReader) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kBadDir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string path = entry.path().string();
+    ++files;
+    try {
+      read_by_prefix(path);
+      ADD_FAILURE() << path << ": read without error";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_GE(e.line(), 1) << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << path << ": not an InputError: " << e.what();
+    }
+  }
+  // Every case above has its file, and the corpus has not lost any.
+  EXPECT_GE(files, static_cast<int>(std::size(kCases)));
+}
+
+TEST(BadInputCorpus, EveryCaseHasItsFile) {
+  for (const BadCase& c : kCases)
+    EXPECT_TRUE(std::filesystem::is_regular_file(kBadDir + c.name + ".yaml")) << c.name;
+}
+
+// The corpus files are these with one defect each: they must be valid, or the cases would
+// not test what they say.
+TEST(BadInputCorpus, TemplatesAreValid) {
+  const RobotModel robot = read_robot_file(kDataDir + "robot_minimal.yaml");
+  EXPECT_EQ(robot.arm_dof(), 5);
+  const Scene scene = read_scene_file(kDataDir + "scene_minimal.yaml");
+  EXPECT_EQ(scene.objects.size(), 3u);
+  EXPECT_EQ(scene.targets.size(), 1u);
+}
+
+TEST(BadInput, MissingFileHasNoLine) {
+  const std::string path = kBadDir + "no_such_file.yaml";
+  try {
+    read_scene_file(path);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_EQ(e.field(), "");
+    EXPECT_EQ(std::string(e.what()),
+              path + ": found no file at this path, expected a readable scene file");
+  }
+}
+
+TEST(BadInput, DirectoryIsNotAFile) {
+  try {
+    read_robot_file(kBadDir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 0);
+    EXPECT_NE(std::string(e.what()).find("found a directory, expected a readable robot file"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hump
