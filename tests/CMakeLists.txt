@@ -13,7 +13,7 @@ function(hump_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module robot scene trajectory metrics io cli)
+foreach(module robot scene trajectory metrics io solve plan cli)
   add_subdirectory(${module})
 endforeach()
 

@@ -1,0 +1,83 @@
+// The planner's clearance constraints: robot spheres (and the spheres of a held object)
+// against obstacles (scene objects, the robot's body boxes, the object to grasp), each pair
+// with a required clearance. g = signed_distance(centre(q), obstacle) − radius − clearance ≥ 0,
+// with its Jacobian row ∇dᵀ·J_centre. Conservative by construction (robot/collision.hpp,
+// scene/clearance.hpp): g ≥ 0 means the true shapes are at least `clearance` apart.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "hump/robot/collision.hpp"
+#include "hump/robot/kinematics.hpp"
+#include "hump/scene/scene.hpp"
+
+namespace hump {
+
+enum class ObstacleKind {
+  kObject,  ///< an object of the scene (table included)
+  kBody,    ///< the robot's own static body (torso)
+  kTarget,  ///< the object about to be grasped
+};
+
+struct Obstacle {
+  std::string name;
+  ObstacleKind kind = ObstacleKind::kObject;
+  Shape shape;
+  Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
+};
+
+/// A sphere–obstacle pair and the clearance it must keep (m).
+struct ClearancePair {
+  int sphere = 0;
+  int obstacle = 0;
+  double clearance = 0.0;
+};
+
+/// Spheres covering an object held in the hand, fixed in the palm frame: X_PO is the object's
+/// pose in the palm frame. Cylinders get spheres along their axis (the capsule rule of
+/// robot/collision.hpp with the given inflation), boxes a grid with half-diagonal ≤
+/// max_radius, spheres themselves. Every point of the object lies in some sphere.
+std::vector<CollisionSphere> cover_held_object(const Object& object,
+                                               const Eigen::Isometry3d& X_PO, int palm_frame,
+                                               double inflation, double max_radius);
+
+/// The scene's objects as obstacles (the named object, if any, as kTarget or left out), and
+/// the robot's body boxes.
+std::vector<Obstacle> scene_obstacles(const Scene& scene, const RobotModel& robot,
+                                      const std::string& target_object,
+                                      bool include_target);
+
+class ClearanceSet {
+ public:
+  ClearanceSet(std::vector<CollisionSphere> spheres, std::vector<Obstacle> obstacles);
+
+  /// Adds every sphere × every obstacle of the given kind with this clearance; spheres whose
+  /// link is in `skip_links` are left out (e.g. the hand against the object it grasps).
+  void add_pairs(ObstacleKind kind, double clearance,
+                 const std::vector<std::string>& skip_links = {});
+  void add_pair(const ClearancePair& pair) { pairs_.push_back(pair); }
+  void clear_pairs() { pairs_.clear(); }
+
+  const std::vector<CollisionSphere>& spheres() const { return spheres_; }
+  const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const std::vector<ClearancePair>& pairs() const { return pairs_; }
+  int size() const { return static_cast<int>(pairs_.size()); }
+
+  /// g_k for every pair at the posture of `data` (kin.forward() done).
+  void evaluate(const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g) const;
+  /// g and the dense Jacobian dg/dq (pairs × dof).
+  void evaluate(const Kinematics& kin, const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g,
+                Eigen::Ref<Eigen::MatrixXd> J) const;
+
+  /// "palm#3 / bottle" for messages.
+  std::string pair_name(int k) const;
+
+ private:
+  std::vector<CollisionSphere> spheres_;
+  std::vector<Obstacle> obstacles_;
+  std::vector<ClearancePair> pairs_;
+};
+
+}  // namespace hump

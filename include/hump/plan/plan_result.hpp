@@ -1,0 +1,71 @@
+// What the planner hands out: per movement its phases (closed-form parameters, timing,
+// samples, palm path), the NLPs it solved, the measures, and — when it failed — which phase,
+// which NLP and why. Only trajectories that passed the planner's dense check are returned.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hump/metrics/measures.hpp"
+#include "hump/plan/problem.hpp"
+#include "hump/solve/solver.hpp"
+#include "hump/trajectory/phase.hpp"
+#include "hump/trajectory/timing.hpp"
+
+namespace hump {
+
+/// One NLP solve, for the record.
+struct NlpRecord {
+  std::string name;    ///< "target posture", "bounce posture"
+  std::string phase;   ///< "transport", "approach", "retreat"
+  SolveStatus status = SolveStatus::kSolverError;
+  int variables = 0;
+  int constraints = 0;
+  int iterations = 0;
+  double objective = 0.0;
+  double max_violation = 0.0;
+  double solve_ms = 0.0;
+};
+
+/// One phase of a planned movement.
+struct PhaseResult {
+  std::string name;         ///< "transport", "approach", "retreat"
+  Phase trajectory;         ///< the closed form, timed (duration = N·Δt)
+  TimingResult timing;      ///< (32)–(37)
+  double start_time = 0.0;  ///< s, from the start of the task
+  SampledTrajectory samples;  ///< the N_steps + 1 planner samples (t from the phase start)
+  Eigen::Matrix3Xd palm;      ///< palm position at each sample (m)
+  bool bounce_used = false;   ///< a back-and-forth term was needed (direct movement collided)
+  double min_clearance = 0.0;  ///< smallest g over the dense check (m, ≥ 0 when it passed)
+  std::string min_clearance_pair;  ///< which sphere/obstacle pair it was
+};
+
+struct MovementResult {
+  std::string name;
+  MovementType type = MovementType::kMove;
+  bool ok = false;
+  /// When !ok: the failing phase, NLP and reason ("target unreachable", "no collision-free
+  /// bounce posture", "solver status …", "dense check: …").
+  std::string failure_phase;
+  std::string failure_nlp;
+  std::string failure_reason;
+  std::vector<PhaseResult> phases;
+  std::vector<NlpRecord> nlps;
+  double solve_ms = 0.0;   ///< wall clock of the whole movement
+  Measures measures;       ///< of the palm path over all phases (dense resampling)
+  JointState end_state;    ///< where the next movement starts
+};
+
+struct Plan {
+  std::vector<MovementResult> movements;
+  double solve_ms = 0.0;
+  bool ok() const {
+    for (const auto& m : movements)
+      if (!m.ok) return false;
+    return !movements.empty();
+  }
+};
+
+}  // namespace hump

@@ -1,0 +1,47 @@
+// The tuning the paper exposes, in one place, with the original planner's values as defaults
+// (reference/aros.md, "Planning settings the original used"). SI units.
+#pragma once
+
+#include <Eigen/Core>
+#include <numbers>
+
+#include "hump/solve/solver.hpp"
+#include "hump/trajectory/timing.hpp"
+
+namespace hump {
+
+struct PlannerSettings {
+  /// λ_k joint expense factors (7), (16), (32), (35); size dof, or empty for all 1.
+  Eigen::VectorXd lambda;
+  /// Target tolerances ζ_tar of (9): palm position (m) and orientation
+  /// ‖x_H − x_t‖² + ‖z_H − z_t‖² (dimensionless).
+  double position_tolerance = 0.001;
+  double orientation_tolerance = 0.001;
+  /// Clearances ζ_obs (m): from obstacles, from the robot's body, from the object to grasp
+  /// (during a pick's transport; faded out over its last `target_clearance_fade` of time).
+  double obstacle_clearance = 0.02;
+  double body_clearance = 0.02;
+  double target_clearance = 0.01;
+  double target_clearance_fade = 0.2;
+  /// Margin kept inside every joint limit (rad); the original kept 1°.
+  double limit_margin = std::numbers::pi / 180.0;
+  /// Number of steps bounds N_min, N_max of (36); t_b of (14).
+  int n_min = 5;
+  int n_max = 50;
+  double bounce_time = 0.5;
+  /// Timing law (32)–(37).
+  TimingUnits timing_units = TimingUnits::kDegrees;
+  double epsilon_t = 0.02;
+  /// Hand: extra aperture of a pre-shape or release over the grasp (rad, on each finger), and
+  /// the power grip's opening ratio over the object width (the original: 1.2, capped at the
+  /// hand's maximum aperture).
+  double preshape_extra = 15.0 * std::numbers::pi / 180.0;
+  double grip_width_ratio = 1.2;
+  /// Dense check after planning: samples per planner step (≥ 10).
+  int dense_check_factor = 10;
+  /// IPOPT settings per NLP kind (the original: tol 1e-6 / 1e-3, acceptable 1e-3 / 1e-2).
+  SolverOptions target_solver = {.tolerance = 1e-6, .acceptable_tolerance = 1e-3};
+  SolverOptions bounce_solver = {.tolerance = 1e-3, .acceptable_tolerance = 1e-2};
+};
+
+}  // namespace hump

@@ -1,0 +1,78 @@
+// Solving an NlpProblem: typed options, a status of our own, statistics. Backends: IPOPT
+// (the paper's solver; solve/ipopt_solver.hpp); others later behind the same function.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "hump/solve/nlp.hpp"
+
+namespace hump {
+
+enum class HessianMode {
+  kLimitedMemory,  ///< L-BFGS (the original's choice); ignores has_hessian()
+  kExact,          ///< the problem's hessian_values(); requires has_hessian()
+};
+
+struct SolverOptions {
+  double tolerance = 1e-6;             ///< IPOPT tol
+  double acceptable_tolerance = 1e-3;  ///< IPOPT acceptable_tol
+  double constraint_tolerance = 1e-6;  ///< IPOPT constr_viol_tol (absolute, constraint units)
+  int max_iterations = 3000;
+  double max_wall_time = 10.0;  ///< s; past it the solve stops with kMaxTime
+  HessianMode hessian = HessianMode::kLimitedMemory;
+  double mu_init = 0.1;          ///< initial barrier parameter (monotone strategy)
+  bool warm_start = false;       ///< start from the given multipliers as well as x
+  int print_level = 0;           ///< IPOPT print_level: 0 silent … 12
+  bool derivative_test = false;  ///< run IPOPT's first-order derivative checker
+  double derivative_test_tolerance = 1e-4;
+};
+
+enum class SolveStatus {
+  kSolved,
+  kSolvedAcceptable,  ///< within acceptable_tolerance
+  kInfeasible,        ///< locally infeasible (restoration found no feasible point)
+  kMaxIterations,
+  kMaxTime,
+  kNumericalError,  ///< NaN/inf in evaluations, restoration failure, tiny steps …
+  kProblemError,    ///< the problem threw or is malformed (see SolveResult::message)
+  kSolverError,     ///< solver-internal failure (memory, licence, unknown code)
+};
+
+std::string_view to_string(SolveStatus status);
+/// kSolved and kSolvedAcceptable.
+inline bool succeeded(SolveStatus s) {
+  return s == SolveStatus::kSolved || s == SolveStatus::kSolvedAcceptable;
+}
+
+struct SolveResult {
+  SolveStatus status = SolveStatus::kSolverError;
+  Eigen::VectorXd x;
+  double objective = 0.0;
+  Eigen::VectorXd g;                ///< constraint values at x
+  Eigen::VectorXd multipliers_g;    ///< λ of the constraints
+  Eigen::VectorXd multipliers_xl;   ///< bound multipliers (for warm starts)
+  Eigen::VectorXd multipliers_xu;
+  double max_violation = 0.0;  ///< largest violation of bounds or constraints at x (their units)
+  int iterations = 0;
+  double solve_ms = 0.0;  ///< wall-clock
+  std::string message;    ///< the solver's word (return code name, exception text)
+  /// Derivative checker findings (derivative_test): entries flagged, empty when clean.
+  std::vector<std::string> derivative_errors;
+
+  explicit operator bool() const { return succeeded(status); }
+};
+
+/// Warm start data: multipliers from a previous solve of a problem of the same shape.
+struct WarmStart {
+  Eigen::VectorXd multipliers_g, multipliers_xl, multipliers_xu;
+};
+
+/// Solves with IPOPT. Exceptions thrown by the problem's callbacks are caught, IPOPT is
+/// stopped, and the first one is rethrown here after the solve (nothing is swallowed).
+SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
+                        const std::optional<WarmStart>& warm = std::nullopt);
+
+}  // namespace hump

@@ -1,0 +1,133 @@
+#include "hump/plan/collision_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "hump/scene/clearance.hpp"
+
+namespace hump {
+
+namespace {
+
+// Spheres on a segment (in the palm frame) covering a cylinder of `radius` around it.
+void cover_segment(const Eigen::Vector3d& a_P, const Eigen::Vector3d& b_P, double radius,
+                   double inflation, int palm_frame, const std::string& link,
+                   std::vector<CollisionSphere>& out) {
+  const double length = (b_P - a_P).norm();
+  const double max_spacing = 2.0 * radius * std::sqrt(inflation * inflation - 1.0);
+  const int n = length > 0.0 ? 1 + static_cast<int>(std::ceil(length / max_spacing - 1e-12)) : 1;
+  const double spacing = n > 1 ? length / (n - 1) : 0.0;
+  const double R = std::sqrt(radius * radius + 0.25 * spacing * spacing);
+  for (int i = 0; i < n; ++i) {
+    const double u = n > 1 ? static_cast<double>(i) / (n - 1) : 0.5;
+    const Eigen::Vector3d c = a_P + u * (b_P - a_P);
+    out.push_back({link, {palm_frame, c}, {palm_frame, c}, 0.0, R});
+  }
+}
+
+}  // namespace
+
+std::vector<CollisionSphere> cover_held_object(const Object& object,
+                                               const Eigen::Isometry3d& X_PO, int palm_frame,
+                                               double inflation, double max_radius) {
+  if (!(inflation > 1.0) || !(max_radius > 0.0))
+    throw std::invalid_argument("cover_held_object: inflation must exceed 1, max_radius be > 0");
+  std::vector<CollisionSphere> out;
+  const std::string link = "held:" + object.name;
+  if (const auto* cyl = std::get_if<Cylinder>(&object.shape)) {
+    // A cylinder lies inside the capsule of the same radius on its axis shortened by the
+    // radius at each end only if h ≥ 2r; keep it simple and safe: the full axis.
+    const Eigen::Vector3d half(0.0, 0.0, 0.5 * cyl->height);
+    cover_segment(X_PO * (-half), X_PO * half, cyl->radius, inflation, palm_frame, link, out);
+  } else if (const auto* box = std::get_if<Box>(&object.shape)) {
+    const Eigen::Vector3d h = 0.5 * box->size;
+    Eigen::Vector3i cells = Eigen::Vector3i::Ones();
+    for (int guard = 0; guard < 10000; ++guard) {
+      const Eigen::Vector3d cell = h.cwiseQuotient(cells.cast<double>());
+      if (cell.norm() <= max_radius) break;
+      int longest = 0;
+      cell.maxCoeff(&longest);
+      ++cells[longest];
+    }
+    const Eigen::Vector3d cell = h.cwiseQuotient(cells.cast<double>());
+    for (int i = 0; i < cells.x(); ++i)
+      for (int j = 0; j < cells.y(); ++j)
+        for (int k = 0; k < cells.z(); ++k) {
+          const Eigen::Vector3d c_O =
+              -h + Eigen::Vector3d((2 * i + 1) * cell.x(), (2 * j + 1) * cell.y(),
+                                   (2 * k + 1) * cell.z());
+          const Eigen::Vector3d c = X_PO * c_O;
+          out.push_back({link, {palm_frame, c}, {palm_frame, c}, 0.0, cell.norm()});
+        }
+  } else {
+    const double r = std::get<Sphere>(object.shape).radius;
+    const Eigen::Vector3d c = X_PO.translation();
+    out.push_back({link, {palm_frame, c}, {palm_frame, c}, 0.0, r});
+  }
+  return out;
+}
+
+std::vector<Obstacle> scene_obstacles(const Scene& scene, const RobotModel& robot,
+                                      const std::string& target_object, bool include_target) {
+  std::vector<Obstacle> out;
+  for (const Object& o : scene.objects) {
+    const bool is_target = !target_object.empty() && o.name == target_object;
+    if (is_target && !include_target) continue;
+    out.push_back({o.name, is_target ? ObstacleKind::kTarget : ObstacleKind::kObject, o.shape,
+                   o.X_WO});
+  }
+  for (const BodyBox& b : robot.shapes.body)
+    out.push_back({b.name, ObstacleKind::kBody, Box{2.0 * b.half_extents}, b.X_WB});
+  return out;
+}
+
+ClearanceSet::ClearanceSet(std::vector<CollisionSphere> spheres, std::vector<Obstacle> obstacles)
+    : spheres_(std::move(spheres)), obstacles_(std::move(obstacles)) {}
+
+void ClearanceSet::add_pairs(ObstacleKind kind, double clearance,
+                             const std::vector<std::string>& skip_links) {
+  for (int o = 0; o < static_cast<int>(obstacles_.size()); ++o) {
+    if (obstacles_[o].kind != kind) continue;
+    for (int s = 0; s < static_cast<int>(spheres_.size()); ++s) {
+      const std::string& link = spheres_[s].link;
+      if (std::find(skip_links.begin(), skip_links.end(), link) != skip_links.end()) continue;
+      pairs_.push_back({s, o, clearance});
+    }
+  }
+}
+
+void ClearanceSet::evaluate(const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g) const {
+  for (int k = 0; k < size(); ++k) {
+    const ClearancePair& p = pairs_[k];
+    const CollisionSphere& s = spheres_[p.sphere];
+    const Obstacle& o = obstacles_[p.obstacle];
+    g[k] = signed_distance(o.shape, o.X_WO, sphere_center(data, s)).distance - s.radius -
+           p.clearance;
+  }
+}
+
+void ClearanceSet::evaluate(const Kinematics& kin, const KinematicsData& data,
+                            Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::MatrixXd> J) const {
+  Eigen::Matrix3Xd Js(3, kin.dof());
+  for (int k = 0; k < size(); ++k) {
+    const ClearancePair& p = pairs_[k];
+    const CollisionSphere& s = spheres_[p.sphere];
+    const Obstacle& o = obstacles_[p.obstacle];
+    const SignedDistance sd = signed_distance(o.shape, o.X_WO, sphere_center(data, s));
+    g[k] = sd.distance - s.radius - p.clearance;
+    sphere_jacobian(kin, data, s, Js);
+    J.row(k) = sd.gradient.transpose() * Js;
+  }
+}
+
+std::string ClearanceSet::pair_name(int k) const {
+  const ClearancePair& p = pairs_.at(static_cast<size_t>(k));
+  int index = 0;
+  for (int s = 0; s < p.sphere; ++s)
+    if (spheres_[s].link == spheres_[p.sphere].link) ++index;
+  return spheres_[p.sphere].link + "#" + std::to_string(index) + " / " +
+         obstacles_[p.obstacle].name;
+}
+
+}  // namespace hump
