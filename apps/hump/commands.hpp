@@ -18,5 +18,6 @@ struct Command {
 Command add_metrics_command(CLI::App& root);
 Command add_demo_command(CLI::App& root);
 Command add_robot_command(CLI::App& root);
+Command add_plan_command(CLI::App& root);
 
 }  // namespace hump::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       hump::cli::add_metrics_command(app),
       hump::cli::add_demo_command(app),
       hump::cli::add_robot_command(app),
+      hump::cli::add_plan_command(app),
   };
   try {
     app.parse(argc, argv);

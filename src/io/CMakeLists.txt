@@ -3,3 +3,5 @@ target_sources(hump PRIVATE csv.cpp)
 target_sources(hump PRIVATE atomic_file.cpp)
 # Robot and scene readers (typed YAML getters in yaml_reader, poses in yaml_geometry).
 target_sources(hump PRIVATE yaml_reader.cpp yaml_geometry.cpp robot_file.cpp scene_file.cpp)
+# Scenario files (robot + scene + task) and the plan writers (result JSON, CSV).
+target_sources(hump PRIVATE scenario_file.cpp result_json.cpp)

@@ -1,2 +1,6 @@
 # Sources of the plan module.
 target_sources(hump PRIVATE collision_set.cpp)
+target_sources(hump PRIVATE phase_check.cpp)
+target_sources(hump PRIVATE hand_posture.cpp target_posture.cpp)
+target_sources(hump PRIVATE bounce_posture.cpp)
+target_sources(hump PRIVATE planner.cpp)

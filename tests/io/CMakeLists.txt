@@ -4,3 +4,7 @@ hump_add_test(NAME io_readers_test LABEL unit
   SOURCES test_yaml_reader.cpp test_robot_file.cpp test_scene_file.cpp test_bad_inputs.cpp)
 # The YAML helper tests use yaml_reader.hpp directly.
 target_link_libraries(io_readers_test PRIVATE yaml-cpp)
+# Scenario files and the result writers (JSON, CSV).
+hump_add_test(NAME io_scenario_test LABEL unit
+  SOURCES test_scenario_file.cpp test_result_json.cpp)
+target_link_libraries(io_scenario_test PRIVATE nlohmann_json::nlohmann_json)

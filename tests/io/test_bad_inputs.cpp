@@ -8,6 +8,7 @@
 
 #include "hump/io/input_error.hpp"
 #include "hump/io/robot_file.hpp"
+#include "hump/io/scenario_file.hpp"
 #include "hump/io/scene_file.hpp"
 
 namespace hump {
@@ -23,8 +24,10 @@ void read_by_prefix(const std::string& path) {
     read_robot_file(path);
   else if (name.starts_with("scene_"))
     read_scene_file(path);
+  else if (name.starts_with("scenario_"))
+    read_scenario_file(path);
   else
-    FAIL() << name << ": corpus files must start with robot_ or scene_";
+    FAIL() << name << ": corpus files must start with robot_, scene_ or scenario_";
 }
 
 struct BadCase {
@@ -122,6 +125,27 @@ const BadCase kCases[] = {
   {"robot_home_outside_limits", 9, 57, "joints[0].home", "found -160 deg, expected a home angle within the joint limits [-150, 90] deg"},
   {"robot_missing_velocity", 8, 5, "joints[0].max_velocity", "missing field, expected an angular velocity in deg/s"},
   {"robot_capsule_end_before_start", 32, 69, "shapes.capsules[0].end", "found end 0.2 before start, expected start <= end"},
+  // --- scenario files (template tests/io/data/scenario_minimal.yaml) ---
+  {"scenario_unknown_top_level", 19, 1, "tasks", "unknown field \"tasks\" (did you mean \"task\"?), expected one of robot, start_posture"},
+  {"scenario_robot_not_found", 3, 15, "robot.file", "found no robot file \"../../../robots/arus.yaml\" (looked for \""},
+  {"scenario_start_out_of_limits", 4, 62, "start_posture[7]", "found -5 deg, expected an angle within the limits of hand joint spread [0 deg, 180 deg]"},
+  {"scenario_start_in_collision", 4, 16, "start_posture", "found a start posture where a collision sphere overlaps an obstacle (f2_spread_link#0 / bottle by "},
+  {"scenario_grasp_unknown_object", 18, 3, "grasps.botle", "unknown field \"botle\" (did you mean \"bottle\"?), expected one of bottle"},
+  {"scenario_setting_not_integer", 17, 19, "settings.n_max", "found 12.5, expected an integer within [1, 10000]"},
+  {"scenario_unknown_movement_type", 21, 11, "task[0].type", "found \"pikc\" (did you mean \"pick\"?), expected a movement type: move, pick or place"},
+  {"scenario_unknown_field", 23, 5, "task[0].aproach", "unknown field \"aproach\" (did you mean \"approach\"?)"},
+  {"scenario_field_of_other_type", 31, 14, "task[2].retreat", "found the field retreat in a move, expected only name, type, target, posture, hand, avoid_obstacles and obstacle_clearance"},
+  {"scenario_duplicate_movement_names", 28, 11, "task[2].name", "found \"place\" again (first at line 25), expected a unique movement name"},
+  {"scenario_unknown_object", 22, 13, "task[0].object", "found \"bottel\" (did you mean \"bottle\"?), expected an object of the scene: bottle"},
+  {"scenario_pick_support", 22, 13, "task[0].object", "found \"table\", a support (support: true), expected an object that can be picked"},
+  {"scenario_missing_target", 25, 5, "task[1].target", "missing field, expected the name of the target where the held object's grasp frame goes"},
+  {"scenario_unknown_target", 27, 13, "task[1].target", "found \"T3\", expected a target of the scene: T1"},
+  {"scenario_place_nothing_held", 21, 11, "task[0].type", "found a place while the hand holds nothing, expected a pick before it"},
+  {"scenario_pick_while_holding", 26, 11, "task[1].type", "found a pick while the hand holds \"bottle\" (picked in movement \"pick\" at line 20), expected a place of it before the next pick"},
+  {"scenario_posture_wrong_size", 30, 14, "task[2].posture", "found a sequence of 7 items, expected 11 numbers (7 arm joints, then spread, f1, f2, f3)"},
+  {"scenario_posture_out_of_limits", 30, 30, "task[2].posture[2]", "found 150 deg, expected an angle within the limits of joint 3 [-90 deg, 140 deg]"},
+  {"scenario_zero_direction", 23, 27, "task[0].approach.direction", "found a direction of length 0, expected a non-zero direction [x, y, z]"},
+  {"scenario_negative_distance", 24, 47, "task[0].retreat.distance", "found -100, expected a length in mm within (0, 100000]"},
 };
 // clang-format on
 
@@ -161,6 +185,8 @@ TEST(BadInputCorpus, TemplatesAreValid) {
   const Scene scene = read_scene_file(kDataDir + "scene_minimal.yaml");
   EXPECT_EQ(scene.objects.size(), 3u);
   EXPECT_EQ(scene.targets.size(), 1u);
+  const Problem scenario = read_scenario_file(kDataDir + "scenario_minimal.yaml");
+  EXPECT_EQ(scenario.task.size(), 3u);
 }
 
 TEST(BadInput, MissingFileHasNoLine) {

@@ -33,6 +33,9 @@ struct ClearancePair {
   int sphere = 0;
   int obstacle = 0;
   double clearance = 0.0;
+  /// The pair applies over τ = t/T ∈ [0, active_until] of a phase (a pick's target
+  /// clearance fades out near the grasp); 1 = the whole phase.
+  double active_until = 1.0;
 };
 
 /// Spheres covering an object held in the hand, fixed in the palm frame: X_PO is the object's

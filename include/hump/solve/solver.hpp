@@ -1,5 +1,5 @@
 // Solving an NlpProblem: typed options, a status of our own, statistics. Backends: IPOPT
-// (the paper's solver; solve/ipopt_solver.hpp); others later behind the same function.
+// (the paper's solver; src/solve/, docs/solver.md); others later behind the same function.
 #pragma once
 
 #include <Eigen/Core>
@@ -72,6 +72,12 @@ struct WarmStart {
 
 /// Solves with IPOPT. Exceptions thrown by the problem's callbacks are caught, IPOPT is
 /// stopped, and the first one is rethrown here after the solve (nothing is swallowed).
+/// `warm` is used only when options.warm_start is set. After the solve, new_point(x),
+/// objective() and constraints() are called once more at the reported x, so objective, g and
+/// max_violation are the problem's own values there and the problem is left at x.
+/// Malformed problem data (crossed bounds, sparsity outside the matrix, a Hessian entry above
+/// the diagonal) gives kProblemError naming the entry; invalid options, warm-start sizes or
+/// kExact without has_hessian() throw std::invalid_argument.
 SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
                         const std::optional<WarmStart>& warm = std::nullopt);
 

@@ -1,0 +1,23 @@
+# Serving a drink, first movement (paper Figures 14-16): pick the juice bottle with the horizontal grasp.
+# Scene of reference/experiments.md §3 (examples/scenes/drink_serving.yaml); approach 160 mm
+# along (0, .707, .707) of the grasp frame, retreat 100 mm up. Format: docs/scenario-file.md.
+units: {length: mm, angle: deg}
+robot: {file: ../../robots/aros.yaml, arm: right}
+start_posture: home
+scene: {file: ../scenes/drink_serving.yaml}
+
+grasps:
+  # Horizontal grasp on the bottle's axis at mid-height: z_G = -x (away from the robot, the
+  # hand's approach axis), x_G = +z (the palm's "up"), y_G = +y. The scene's target
+  # grasp_juice is this frame at the published grasp point (1 mm off the centre).
+  juice_bottle: {position: [0, 0, 0], euler_zyx: [0, -90, 0], width: 92.2}
+
+task:
+  - name: pick_juice
+    type: pick
+    object: juice_bottle
+    # Directions are where the hand moves, in the grasp frame: forward along z_G and to the
+    # robot's right along y_G, i.e. (-0.707, 0.707, 0) in the world; normalised when read.
+    approach: {direction: [0, 0.707, 0.707], distance: 160}
+    # x_G is world up: lift the bottle 100 mm.
+    retreat: {direction: [1, 0, 0], distance: 100}

@@ -1,0 +1,69 @@
+// Hand target postures of the Barrett hand for picks and places (paper, Algorithm 1, lines
+// 5–14, 22–26, 34–38; reference/aros.md): the power grasp, the pre-shape before it, the opened
+// hand after a release and the posture held while carrying, with the palm-to-object distance
+// dFH of the grasp. Rules and the width choice: docs/target-posture.md.
+//
+// A hand posture is the hand part of a robot posture: 4 angles (rad), spread then the proximal
+// flexion of F1, F2, F3 (RobotModel::kHandJoints).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "hump/plan/problem.hpp"
+#include "hump/plan/settings.hpp"
+#include "hump/robot/robot_model.hpp"
+#include "hump/scene/scene.hpp"
+
+namespace hump {
+
+/// A power grasp of an object of a given width and the hand postures around it.
+///
+/// Rule: spread 0, so F3 (the middle finger) opposes F1 and F2, which stand side by side along
+/// the palm's x; the fingers close along the palm's y. All three proximal joints take the
+/// same flexion, the closure angle of the Barrett equation for `grip_width`, where
+///   grip_width = min(grip_width_ratio · object_width, widest opening of the hand)
+/// (the original: ratio 1.2). The fingertips then lie on the object's widest line, opened by
+/// (ratio − 1)/2 · object_width on each side; the hand's controller closes the last bit.
+struct PowerGrasp {
+  double object_width = 0.0;   ///< m, across the fingers (along the palm's y)
+  double grip_width = 0.0;     ///< m, the opposite-finger distance the closure is solved for
+  double flexion = 0.0;        ///< rad, every finger's proximal flexion at the grasp
+  double palm_distance = 0.0;  ///< dFH (m): palm point to the grasp point along z_H
+  Eigen::VectorXd grasp;       ///< hand posture at the grasp (size 4, rad)
+  Eigen::VectorXd preshape;    ///< before the grasp: `preshape_extra` more aperture (size 4)
+  Eigen::VectorXd release;     ///< after a release: the same extra aperture as the pre-shape
+  /// While carrying the hand does not move: the held posture is the grasp posture.
+  const Eigen::VectorXd& held() const { return grasp; }
+};
+
+/// The power grasp of an object `object_width` m wide with the robot's hand, with
+/// settings.grip_width_ratio and settings.preshape_extra. Finger flexions stay within the
+/// finger limits shrunk by settings.limit_margin; the pre-shape and the release are the grasp
+/// flexion minus preshape_extra, clamped at that lower bound (a wider aperture, never a
+/// narrower one). Spread is 0, clamped into its limits.
+/// Throws std::invalid_argument for a width ≤ 0 or non-finite, and std::domain_error (message
+/// with the width and the hand's range, in m) when the object is wider than the hand opens or
+/// too narrow for the fingers to close on.
+PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
+                            const PlannerSettings& settings);
+
+/// The hand's grip range (m): the opposite-finger distance at the smallest and the largest
+/// allowed flexion (limits shrunk by settings.limit_margin), the widest capped at max_aperture.
+struct GripRange {
+  double narrowest = 0.0;
+  double widest = 0.0;
+};
+GripRange barrett_grip_range(const RobotModel& robot, const PlannerSettings& settings);
+
+/// Extent (m) of a shape along a unit direction u_O given in the shape's frame: the width of
+/// the slab between the two supporting planes normal to u. Box: Σ size_i·|u_i|; cylinder:
+/// 2r·√(1 − u_z²) + h·|u_z|; sphere: 2r.
+double shape_extent(const Shape& shape, const Eigen::Vector3d& u_O);
+
+/// Width of `object` across the fingers for `grasp`: GraspSpec::width when given, else the
+/// object's extent along the grasp frame's y axis (the fingers' closing direction): a vertical
+/// cylinder grasped from the side gives its diameter, a box the side along y_G, a sphere its
+/// diameter. Throws std::invalid_argument when the result is not positive.
+double grasp_width(const Object& object, const GraspSpec& grasp);
+
+}  // namespace hump

@@ -1,0 +1,28 @@
+// The planner's own check of a timed phase before it is handed out: the closed form sampled
+// densely (factor × N_steps intervals), every clearance pair and every joint limit at every
+// sample. A trajectory that fails it is repaired or reported, never returned.
+#pragma once
+
+#include <string>
+
+#include "hump/plan/collision_set.hpp"
+#include "hump/robot/kinematics.hpp"
+#include "hump/trajectory/phase.hpp"
+
+namespace hump {
+
+struct PhaseCheck {
+  bool ok = true;
+  double min_clearance = 1e300;  ///< smallest g over samples and active pairs (m)
+  std::string min_pair;          ///< the pair where it occurred
+  double min_time = 0.0;         ///< s from the phase start
+  std::string reason;            ///< empty when ok
+};
+
+/// Samples `phase` at steps·factor + 1 instants; a pair counts where τ ≤ its active_until.
+/// Joint limits are checked against [q_min, q_max] with `limit_slack` (rad) tolerance.
+PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinematics& kin,
+                       const ClearanceSet& clearances, const Eigen::VectorXd& q_min,
+                       const Eigen::VectorXd& q_max, double limit_slack = 1e-9);
+
+}  // namespace hump

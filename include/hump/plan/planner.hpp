@@ -1,0 +1,17 @@
+// The HUMP planner (hump-paper.md, Algorithm 1): each movement of a task as transport
+// [+ approach + retreat] phases, target postures and — when the direct movement collides —
+// a bounce posture, timed by (32)–(37), checked densely before it is returned. The end state
+// of a movement is the start of the next; held and placed objects update the scene.
+#pragma once
+
+#include "hump/plan/plan_result.hpp"
+#include "hump/plan/problem.hpp"
+
+namespace hump {
+
+/// Plans every movement of problem.task in order. A movement that fails is reported with its
+/// phase, NLP and reason, and the task stops there (later movements would start from a state
+/// that does not exist). Deterministic: same problem, same plan (but for solve_ms).
+Plan plan_task(const Problem& problem);
+
+}  // namespace hump

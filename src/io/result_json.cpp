@@ -1,0 +1,301 @@
+#include "hump/io/result_json.hpp"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "hump/io/atomic_file.hpp"
+
+namespace hump {
+
+namespace {
+
+// Insertion order is the key order of the document: fixed, and readable top-down.
+using Json = nlohmann::ordered_json;
+
+// Stable names of the format (docs/result-format.md); kept here rather than borrowed from
+// the library's to_string()s so that renaming an enumerator cannot change the schema silently.
+const char* movement_type_name(MovementType type) {
+  switch (type) {
+    case MovementType::kMove:
+      return "move";
+    case MovementType::kPick:
+      return "pick";
+    case MovementType::kPlace:
+      return "place";
+  }
+  return "unknown";
+}
+
+const char* solve_status_name(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved:
+      return "solved";
+    case SolveStatus::kSolvedAcceptable:
+      return "solved_acceptable";
+    case SolveStatus::kInfeasible:
+      return "infeasible";
+    case SolveStatus::kMaxIterations:
+      return "max_iterations";
+    case SolveStatus::kMaxTime:
+      return "max_time";
+    case SolveStatus::kNumericalError:
+      return "numerical_error";
+    case SolveStatus::kProblemError:
+      return "problem_error";
+    case SolveStatus::kSolverError:
+      return "solver_error";
+  }
+  return "unknown";
+}
+
+Json vector_json(const Eigen::VectorXd& v) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
+  return out;
+}
+
+// One array per column: column j of a sample matrix is the instant j.
+Json columns_json(const Eigen::MatrixXd& m) {
+  Json out = Json::array();
+  for (Eigen::Index j = 0; j < m.cols(); ++j) out.push_back(vector_json(m.col(j)));
+  return out;
+}
+
+Json state_json(const JointState& s) {
+  Json out = Json::object();
+  out["q"] = vector_json(s.q);
+  out["qd"] = vector_json(s.qd);
+  out["qdd"] = vector_json(s.qdd);
+  return out;
+}
+
+Json measures_json(const Measures& m) {
+  Json out = Json::object();
+  out["njs"] = m.njs;
+  out["njs_chord"] = m.njs_chord;
+  out["nmu"] = m.nmu;
+  out["ldlj"] = m.ldlj;
+  out["sparc"] = m.sparc;
+  out["duration"] = m.duration;
+  out["path_length"] = m.path_length;
+  out["chord_length"] = m.chord_length;
+  out["peak_speed"] = m.peak_speed;
+  out["peak_speed_time"] = m.peak_speed_time;
+  return out;
+}
+
+Json nlp_json(const NlpRecord& r, const ResultOptions& options) {
+  Json out = Json::object();
+  out["name"] = r.name;
+  out["phase"] = r.phase;
+  out["status"] = solve_status_name(r.status);
+  out["variables"] = r.variables;
+  out["constraints"] = r.constraints;
+  out["iterations"] = r.iterations;
+  out["objective"] = r.objective;
+  out["max_violation"] = r.max_violation;
+  out["solve_ms"] = options.wall_clock ? r.solve_ms : 0.0;
+  return out;
+}
+
+Json timing_json(const TimingResult& t) {
+  Json out = Json::object();
+  out["status"] = std::string(to_string(t.status));
+  out["steps"] = t.steps;
+  out["duration"] = t.duration;
+  out["initial_time_step"] = t.initial_time_step;
+  out["time_step"] = t.time_step;
+  out["final_duration"] = t.final_duration;
+  out["rounds"] = t.rounds;
+  out["peak_velocity"] = vector_json(t.peak_velocity);
+  out["peak_acceleration"] = vector_json(t.peak_acceleration);
+  return out;
+}
+
+Json phase_json(const PhaseResult& p) {
+  const Phase& phase = p.trajectory;
+  Json out = Json::object();
+  out["name"] = p.name;
+  out["kind"] = std::string(to_string(phase.kind()));
+  out["start_time"] = p.start_time;
+  out["duration"] = phase.duration();
+  out["steps"] = p.timing.steps;
+  out["time_step"] = p.timing.time_step;
+  out["bounce_used"] = p.bounce_used;
+  out["min_clearance"] = p.min_clearance;
+  out["min_clearance_pair"] = p.min_clearance_pair;
+  out["timing"] = timing_json(p.timing);
+  // With kind, duration and the bounce, these rebuild the closed form (docs/result-format.md).
+  out["start_state"] = state_json(phase.start_state());
+  out["target_state"] = state_json(phase.end_state());
+  if (const std::optional<Bounce>& bounce = phase.bounce()) {
+    Json b = Json::object();
+    b["q"] = vector_json(bounce->q);
+    b["t_b"] = bounce->t_b;
+    out["bounce"] = b;
+  } else {
+    out["bounce"] = nullptr;
+  }
+  Json samples = Json::object();
+  samples["t"] = vector_json(p.samples.t);
+  samples["q"] = columns_json(p.samples.q);
+  samples["qd"] = columns_json(p.samples.qd);
+  samples["qdd"] = columns_json(p.samples.qdd);
+  out["samples"] = samples;
+  out["palm"] = columns_json(p.palm);
+  return out;
+}
+
+Json movement_json(const MovementResult& m, const ResultOptions& options) {
+  Json out = Json::object();
+  out["name"] = m.name;
+  out["type"] = movement_type_name(m.type);
+  out["status"] = m.ok ? "ok" : "failed";
+  if (m.ok) {
+    out["failure"] = nullptr;
+  } else {
+    Json failure = Json::object();
+    failure["phase"] = m.failure_phase;
+    failure["nlp"] = m.failure_nlp;
+    failure["reason"] = m.failure_reason;
+    out["failure"] = failure;
+  }
+  out["solve_ms"] = options.wall_clock ? m.solve_ms : 0.0;
+  if (m.phases.empty()) {
+    out["start_time"] = nullptr;
+    out["duration"] = nullptr;
+    out["measures"] = nullptr;
+  } else {
+    const PhaseResult& last = m.phases.back();
+    out["start_time"] = m.phases.front().start_time;
+    out["duration"] = last.start_time + last.trajectory.duration() - m.phases.front().start_time;
+    out["measures"] = measures_json(m.measures);
+  }
+  out["end_state"] = state_json(m.end_state);
+  Json nlps = Json::array();
+  for (const NlpRecord& r : m.nlps) nlps.push_back(nlp_json(r, options));
+  out["nlps"] = nlps;
+  Json phases = Json::array();
+  for (const PhaseResult& p : m.phases) phases.push_back(phase_json(p));
+  out["phases"] = phases;
+  return out;
+}
+
+// --- CSV ---
+
+void put_number(std::string& out, double value) {
+  std::array<char, 32> buffer{};
+  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
+  out.append(buffer.data(), result.ptr);
+}
+
+// Movement names from scenario files are already safe (scenario_file.cpp); plans built in
+// code may hold anything.
+std::string file_stem(const std::string& name) {
+  std::string out = name.empty() ? std::string("movement") : name;
+  for (char& c : out)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
+  return out;
+}
+
+std::string joints_csv(const MovementResult& m) {
+  const Eigen::Index dof = m.phases.front().samples.q.rows();
+  std::string out = "t,phase";
+  for (const char* prefix : {"q", "qd", "qdd"})
+    for (Eigen::Index k = 1; k <= dof; ++k) {
+      // Appends only: GCC 12 warns falsely (-Wrestrict) on `"literal" + string`.
+      out += ',';
+      out += prefix;
+      out += std::to_string(k);
+    }
+  out += '\n';
+  for (const PhaseResult& p : m.phases) {
+    const SampledTrajectory& s = p.samples;
+    for (Eigen::Index i = 0; i < s.t.size(); ++i) {
+      put_number(out, p.start_time + s.t[i]);
+      out += ',';
+      out += p.name;
+      for (const Eigen::MatrixXd* values : {&s.q, &s.qd, &s.qdd})
+        for (Eigen::Index k = 0; k < values->rows(); ++k) {
+          out += ',';
+          put_number(out, (*values)(k, i));
+        }
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+// Samples closer in time than this to the previous one are the same instant: a phase's
+// first sample repeats the previous phase's last (the palm does not move in between).
+constexpr double kSameInstant = 1e-9;  // s
+
+std::string palm_csv(const MovementResult& m) {
+  std::string out = "t,x,y,z\n";
+  double last_t = -std::numeric_limits<double>::infinity();
+  for (const PhaseResult& p : m.phases)
+    for (Eigen::Index i = 0; i < p.samples.t.size() && i < p.palm.cols(); ++i) {
+      const double t = p.start_time + p.samples.t[i];
+      if (t - last_t < kSameInstant) continue;
+      last_t = t;
+      put_number(out, t);
+      for (Eigen::Index k = 0; k < 3; ++k) {
+        out += ',';
+        put_number(out, p.palm(k, i));
+      }
+      out += '\n';
+    }
+  return out;
+}
+
+}  // namespace
+
+std::string result_to_json(const Problem& problem, const Plan& plan, const ResultOptions& options) {
+  Json doc = Json::object();
+  doc["schema"] = kResultSchema;
+  Json units = Json::object();
+  units["length"] = "m";
+  units["angle"] = "rad";
+  units["time"] = "s";
+  units["solve_time"] = "ms";
+  doc["units"] = units;
+  doc["robot"] = problem.robot.name;
+  doc["scenario"] = problem.source;
+  doc["dof"] = problem.robot.dof();
+  doc["arm_dof"] = problem.robot.arm_dof();
+  doc["status"] = plan.ok() ? "ok" : "failed";
+  doc["solve_ms"] = options.wall_clock ? plan.solve_ms : 0.0;
+  doc["start_posture"] = vector_json(problem.start_posture);
+  Json movements = Json::array();
+  for (const MovementResult& m : plan.movements) movements.push_back(movement_json(m, options));
+  doc["movements"] = movements;
+  // Replace rather than throw on a name that is not valid UTF-8: the plan must be written.
+  return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
+}
+
+void write_result_file(const std::string& path, const Problem& problem, const Plan& plan,
+                       const ResultOptions& options) {
+  write_file_atomically(path, result_to_json(problem, plan, options));
+}
+
+std::vector<std::string> write_result_csv(const std::string& dir, const Problem& /*problem*/,
+                                          const Plan& plan) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> written;
+  for (const MovementResult& m : plan.movements) {
+    if (m.phases.empty()) continue;
+    const std::string stem = (fs::path(dir) / file_stem(m.name)).string();
+    write_file_atomically(stem + "_joints.csv", joints_csv(m));
+    written.push_back(stem + "_joints.csv");
+    write_file_atomically(stem + "_palm.csv", palm_csv(m));
+    written.push_back(stem + "_palm.csv");
+  }
+  return written;
+}
+
+}  // namespace hump

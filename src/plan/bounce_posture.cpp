@@ -1,0 +1,732 @@
+// The bounce posture NLP (17)–(20): folded joint-limit bounds, screened clearance constraints
+// with analytic Jacobians, and the solve with its re-check. See docs/bounce-posture.md.
+#include "hump/plan/bounce_posture.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "hump/robot/collision.hpp"
+#include "hump/scene/clearance.hpp"
+#include "hump/trajectory/closed_forms.hpp"
+
+namespace hump {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Slack on the pair activity window, as in check_phase.
+constexpr double kActiveSlack = 1e-12;
+// Tolerance of the "direct movement within the true limits" check (rad).
+constexpr double kLimitSlack = 1e-9;
+
+// A joint frame of a kinematic chain: the frame, its joint and the coupling of its angle.
+struct ChainLink {
+  int frame = 0;
+  int joint = 0;
+  double coupling = 1.0;
+};
+
+// Joint frames from the root to `frame` (inclusive), root first.
+std::vector<ChainLink> joint_chain(const Kinematics& kin, int frame) {
+  std::vector<ChainLink> out;
+  for (int f = frame; f >= 0; f = kin.frame(f).parent) {
+    const KinematicFrame& fr = kin.frame(f);
+    if (fr.joint >= 0) out.push_back({f, fr.joint, fr.coupling});
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
+// Upper bound (m) on how far point p (rigid in the chain's last frame) moves when the joints
+// move along a straight line in joint space by at most move[k] (rad) each, from the posture
+// of `data`. Walking from the leaf to the root, reach_l bounds |p − o_l| over the whole path:
+// it is constant for the leaf; for the others it grows at most by what the joints after l
+// move p relative to frame l (the sum so far), and never exceeds the rigid link distance
+// |o_{l+1} − o_l| plus reach_{l+1}. The world velocity of p is Σ_l coupling_l z_l × (p − o_l)
+// q̇_l, so the displacement is at most Σ_l |coupling_l| reach_l move_l.
+double point_displacement_bound(const KinematicsData& data, const std::vector<ChainLink>& chain,
+                                const Eigen::Vector3d& p, const Eigen::VectorXd& move) {
+  double moved = 0.0;
+  double reach_next = 0.0;
+  Eigen::Vector3d o_next = Eigen::Vector3d::Zero();
+  for (int l = static_cast<int>(chain.size()) - 1; l >= 0; --l) {
+    const Eigen::Vector3d o = data.X_WF[chain[l].frame].translation();
+    double reach = (p - o).norm();
+    if (l + 1 < static_cast<int>(chain.size()))
+      reach = std::min(reach + moved, (o_next - o).norm() + reach_next);
+    moved += std::abs(chain[l].coupling) * reach * move[chain[l].joint];
+    reach_next = reach;
+    o_next = o;
+  }
+  return moved;
+}
+
+bool pair_active(const ClearancePair& pair, double tau) {
+  return tau <= pair.active_until + kActiveSlack;
+}
+
+double pair_clearance(const ClearanceSet& set, int k, const Eigen::Vector3d& centre) {
+  const ClearancePair& p = set.pairs()[k];
+  const Obstacle& o = set.obstacles()[p.obstacle];
+  return signed_distance(o.shape, o.X_WO, centre).distance - set.spheres()[p.sphere].radius -
+         p.clearance;
+}
+
+std::string joint_label(int k) { return "joint " + std::to_string(k + 1); }
+
+void require_size(const char* what, const Eigen::VectorXd& v, int n) {
+  if (v.size() != n)
+    throw std::invalid_argument(std::string("BouncePostureProblem: ") + what + " has " +
+                                std::to_string(v.size()) + " values, expected " +
+                                std::to_string(n));
+}
+
+}  // namespace
+
+BounceVariables bounce_variables(const RobotModel& robot, MovementType type,
+                                 const Eigen::VectorXd& q0) {
+  const int dof = robot.dof(), arm = robot.arm_dof();
+  if (q0.size() != dof)
+    throw std::invalid_argument("bounce_variables: θ₀ has " + std::to_string(q0.size()) +
+                                " values, expected " + std::to_string(dof));
+  const int n = type == MovementType::kMove ? dof : type == MovementType::kPlace ? arm : arm + 1;
+  BounceVariables v;
+  v.map = Eigen::MatrixXd::Zero(dof, n);
+  v.offset = Eigen::VectorXd::Zero(dof);
+  for (int k = 0; k < arm; ++k) {
+    v.map(k, k) = 1.0;
+    v.names.push_back(joint_label(k));
+  }
+  switch (type) {
+    case MovementType::kMove:
+      for (int k = arm; k < dof; ++k) {
+        v.map(k, k) = 1.0;
+        v.names.push_back(joint_label(k));
+      }
+      break;
+    case MovementType::kPlace:  // the hand holds the object: no finger motion at all
+      v.offset.tail(RobotModel::kHandJoints) = q0.tail(RobotModel::kHandJoints);
+      break;
+    case MovementType::kPick:  // spread 0 (offset), the three flexions on one variable
+      for (int f = 0; f < 3; ++f) v.map(robot.finger_index(f), arm) = 1.0;
+      v.names.push_back("fingers");
+      break;
+  }
+  return v;
+}
+
+BounceSpec make_bounce_spec(const RobotModel& robot, const PlannerSettings& settings,
+                            MovementType type, const Eigen::VectorXd& q0, int steps) {
+  BounceSpec s;
+  s.steps = steps;
+  s.t_b = settings.bounce_time;
+  s.lambda = settings.lambda;
+  s.q_min = robot.q_min;
+  s.q_max = robot.q_max;
+  s.limit_margin = settings.limit_margin;
+  s.variables = bounce_variables(robot, type, q0);
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Construction: samples, folded bounds, screening, structure.
+
+BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const ClearanceSet& clearances,
+                                           const Phase& direct, const BounceSpec& spec)
+    : kin_(kin), clearances_(clearances), spec_(spec) {
+  const int dof = kin.dof();
+  const BounceVariables& v = spec_.variables;
+  if (direct.dof() != dof)
+    throw std::invalid_argument("BouncePostureProblem: the direct phase has " +
+                                std::to_string(direct.dof()) + " joints, the robot " +
+                                std::to_string(dof));
+  if (spec_.steps < 1 || spec_.substeps < 1)
+    throw std::invalid_argument("BouncePostureProblem: steps = " + std::to_string(spec_.steps) +
+                                " and substeps = " + std::to_string(spec_.substeps) +
+                                " should be ≥ 1");
+  back_and_forth_exponent(spec_.t_b);  // throws unless 0 < t_b < 1
+  require_size("q_min", spec_.q_min, dof);
+  require_size("q_max", spec_.q_max, dof);
+  require_size("variables.offset", v.offset, dof);
+  if (v.dof() != dof || v.variables() < 1)
+    throw std::invalid_argument("BouncePostureProblem: variables.map is " +
+                                std::to_string(v.dof()) + " × " + std::to_string(v.variables()) +
+                                ", expected " + std::to_string(dof) + " × (≥ 1)");
+  for (int k = 0; k < dof; ++k) {
+    int nonzeros = 0;
+    for (int j = 0; j < v.variables(); ++j) {
+      if (v.map(k, j) < 0.0)
+        throw std::invalid_argument("BouncePostureProblem: variables.map(" + std::to_string(k) +
+                                    ", " + std::to_string(j) + ") is negative");
+      if (v.map(k, j) > 0.0) ++nonzeros;
+    }
+    if (nonzeros > 1)
+      throw std::invalid_argument("BouncePostureProblem: joint " + std::to_string(k + 1) +
+                                  " depends on more than one variable");
+    if (!(std::isfinite(spec_.q_min[k]) && std::isfinite(spec_.q_max[k]) &&
+          spec_.q_min[k] <= spec_.q_max[k]))
+      throw std::invalid_argument("BouncePostureProblem: limits of joint " +
+                                  std::to_string(k + 1) + " are not a finite interval");
+  }
+  lambda_ = spec_.lambda.size() == 0 ? Eigen::VectorXd::Ones(dof) : spec_.lambda;
+  require_size("lambda", lambda_, dof);
+  if ((lambda_.array() < 0.0).any())
+    throw std::invalid_argument("BouncePostureProblem: λ must be ≥ 0");
+  if (!(spec_.screening_margin >= 0.0) || !(spec_.working_band >= 0.0))
+    throw std::invalid_argument(
+        "BouncePostureProblem: screening_margin and working_band must be ≥ 0");
+
+  // Constraint samples τ_j and the direct movement there.
+  q0_ = direct.start_position();
+  const int intervals = spec_.steps * spec_.substeps;
+  const SampledTrajectory d = direct.sample(intervals);
+  direct_ = d.q;
+  for (int j = 0; j <= intervals; ++j) {
+    const double tau = static_cast<double>(j) / intervals;
+    tau_.push_back(tau);
+    shape_.push_back(back_and_forth_shape(tau, spec_.t_b).s);
+  }
+
+  fold_limits();
+  map_bounds();
+  screen();
+  data_.assign(tau_.size(), kin_.make_data());
+  working_.resize(screened_.size());
+  for (size_t r = 0; r < screened_.size(); ++r) working_[r] = static_cast<int>(r);
+  build_structure();
+}
+
+// (18) at every sample and (20), folded into bounds on θ_b. The composite q_j = d_j + s_j·A
+// (A = θ_b − θ₀, s_j ≥ 0) lies in [L, U] iff (L − d_j)/s_j ≤ A ≤ (U − d_j)/s_j where s_j > 0;
+// where s_j = 0 it is the direct sample, independent of θ_b.
+void BouncePostureProblem::fold_limits() {
+  const int dof = kin_.dof();
+  limit_lo_.resize(dof);
+  limit_hi_.resize(dof);
+  theta_lo_.resize(dof);
+  theta_hi_.resize(dof);
+  std::ostringstream why;
+  for (int k = 0; k < dof; ++k) {
+    const double m = spec_.q_min[k], M = spec_.q_max[k];
+    const double d_min = direct_.row(k).minCoeff(), d_max = direct_.row(k).maxCoeff();
+    // The margin, relaxed to the direct movement's own extreme (never past the true limit).
+    limit_lo_[k] = std::max(m, std::min(m + spec_.limit_margin, d_min));
+    limit_hi_[k] = std::min(M, std::max(M - spec_.limit_margin, d_max));
+    double lo = limit_lo_[k], hi = limit_hi_[k];  // (20)
+    for (int j = 0; j < samples(); ++j) {
+      const double s = shape_[j], dj = direct_(k, j);
+      if (s == 0.0) {
+        if ((dj < m - kLimitSlack || dj > M + kLimitSlack) && setup_ == BounceSetup::kOk) {
+          setup_ = BounceSetup::kDirectOutOfLimits;
+          why << "the direct movement puts " << joint_label(k) << " at " << dj
+              << " rad at τ = " << tau_[j] << ", outside its limits [" << m << ", " << M
+              << "] rad, where no bounce can change it";
+        }
+        continue;
+      }
+      double a = (limit_lo_[k] - dj) / s, b = (limit_hi_[k] - dj) / s;
+      if (s < 0.0) std::swap(a, b);
+      lo = std::max(lo, q0_[k] + a);
+      hi = std::min(hi, q0_[k] + b);
+    }
+    theta_lo_[k] = lo;
+    theta_hi_[k] = hi;
+  }
+  setup_message_ = why.str();
+}
+
+// Folded bounds → bounds on y; fixed joints must lie in theirs. Then the least-cost y.
+void BouncePostureProblem::map_bounds() {
+  const BounceVariables& v = spec_.variables;
+  const int n = v.variables();
+  y_lo_ = Eigen::VectorXd::Constant(n, -kInf);
+  y_hi_ = Eigen::VectorXd::Constant(n, kInf);
+  std::ostringstream why;
+  for (int k = 0; k < v.dof(); ++k) {
+    const int j = variable_of_joint(k);
+    const double c_k = v.offset[k];
+    if (j < 0) {
+      // Fixed joint: θ_b,k = offset_k must satisfy its folded bounds.
+      if (!(c_k >= theta_lo_[k] - 1e-12 && c_k <= theta_hi_[k] + 1e-12) && why.tellp() == 0)
+        why << joint_label(k) << " is fixed at " << c_k
+            << " rad in the bounce posture, outside the range [" << theta_lo_[k] << ", "
+            << theta_hi_[k] << "] rad that keeps every sample within the joint limits";
+      continue;
+    }
+    y_lo_[j] = std::max(y_lo_[j], (theta_lo_[k] - c_k) / v.map(k, j));
+    y_hi_[j] = std::min(y_hi_[j], (theta_hi_[k] - c_k) / v.map(k, j));
+  }
+  for (int j = 0; j < n; ++j)
+    if (y_lo_[j] > y_hi_[j] && why.tellp() == 0)
+      why << "no value of " << v.names[static_cast<size_t>(j)]
+          << " keeps every sample within the joint limits: its bounds are [" << y_lo_[j] << ", "
+          << y_hi_[j] << "] rad";
+  if (why.tellp() != 0 || setup_ != BounceSetup::kOk) {
+    if (setup_ == BounceSetup::kOk) {
+      setup_ = BounceSetup::kLimitsInfeasible;
+      setup_message_ = why.str();
+    }
+    y_least_ = y0_ = variables_of(q0_);
+    return;
+  }
+  // The cost is separable in y, so clamping each minimiser gives the bounded minimiser.
+  y_least_ = variables_of(q0_).cwiseMax(y_lo_).cwiseMin(y_hi_);
+  y0_ = y_least_;
+  if (spec_.start_posture.size() != 0) {
+    require_size("start_posture", spec_.start_posture, v.dof());
+    set_start(variables_of(spec_.start_posture));
+  }
+}
+
+int BouncePostureProblem::variable_of_joint(int k) const {
+  const BounceVariables& v = spec_.variables;
+  for (int c = 0; c < v.variables(); ++c)
+    if (v.map(k, c) > 0.0) return c;
+  return -1;
+}
+
+Eigen::VectorXd BouncePostureProblem::variables_of(const Eigen::VectorXd& theta_b) const {
+  // Per variable: Σ λ m (θ_b − c) / Σ λ m² over its joints (plain mean if every λ is 0).
+  const BounceVariables& v = spec_.variables;
+  const int n = v.variables();
+  Eigen::VectorXd num = Eigen::VectorXd::Zero(n), den = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd plain = Eigen::VectorXd::Zero(n), count = Eigen::VectorXd::Zero(n);
+  for (int k = 0; k < v.dof(); ++k) {
+    const int j = variable_of_joint(k);
+    if (j < 0) continue;
+    const double m = v.map(k, j), e = theta_b[k] - v.offset[k];
+    num[j] += lambda_[k] * m * e;
+    den[j] += lambda_[k] * m * m;
+    plain[j] += e / m;
+    count[j] += 1.0;
+  }
+  Eigen::VectorXd y(n);
+  for (int j = 0; j < n; ++j)
+    y[j] = den[j] > 0.0 ? num[j] / den[j] : count[j] > 0.0 ? plain[j] / count[j] : 0.0;
+  return y;
+}
+
+// Keeps the (sample, pair) combinations that some θ_b within the bounds could bring within the
+// clearance: g(q) ≥ g(d_j) − D where D bounds the sphere centre's displacement (the signed
+// distance is 1-Lipschitz). A pair with g(d_j) + D < 0 is short for every θ_b: a certificate
+// of infeasibility.
+void BouncePostureProblem::screen() {
+  const int dof = kin_.dof(), n_spheres = static_cast<int>(clearances_.spheres().size());
+  const int n_pairs = clearances_.size();
+  displacement_ = Eigen::MatrixXd::Zero(samples(), n_spheres);
+  direct_g_ = Eigen::MatrixXd::Constant(samples(), n_pairs, std::nan(""));
+  screened_.clear();
+  candidates_ = 0;
+  if (setup_ == BounceSetup::kDirectOutOfLimits) return;
+
+  // Largest |θ_b,k − θ₀,k| over the bounds, per joint.
+  Eigen::VectorXd reach(dof);
+  const BounceVariables& v = spec_.variables;
+  const bool bounded = setup_ == BounceSetup::kOk;
+  for (int k = 0; k < dof; ++k) {
+    const int j = variable_of_joint(k);
+    if (j < 0) {
+      reach[k] = std::abs(v.offset[k] - q0_[k]);
+    } else if (bounded) {
+      const double a = v.offset[k] + v.map(k, j) * y_lo_[j] - q0_[k];
+      const double b = v.offset[k] + v.map(k, j) * y_hi_[j] - q0_[k];
+      reach[k] = std::max(std::abs(a), std::abs(b));
+    } else {
+      reach[k] = kInf;
+    }
+  }
+
+  std::vector<std::vector<ChainLink>> chain_a(n_spheres), chain_b(n_spheres);
+  for (int s = 0; s < n_spheres; ++s) {
+    chain_a[s] = joint_chain(kin_, clearances_.spheres()[s].a.frame);
+    chain_b[s] = joint_chain(kin_, clearances_.spheres()[s].b.frame);
+  }
+
+  KinematicsData data = kin_.make_data();
+  std::ostringstream why;
+  for (int j = 1; j + 1 < samples(); ++j) {
+    kin_.forward(direct_.col(j), data);
+    const Eigen::VectorXd move = std::abs(shape_[j]) * reach;
+    for (int s = 0; s < n_spheres; ++s) {
+      const CollisionSphere& sp = clearances_.spheres()[s];
+      double bound = 0.0;
+      if (sp.u != 1.0)
+        bound += std::abs(1.0 - sp.u) *
+                 point_displacement_bound(data, chain_a[s], data.X_WF[sp.a.frame] * sp.a.offset_F,
+                                          move);
+      if (sp.u != 0.0)
+        bound += std::abs(sp.u) *
+                 point_displacement_bound(data, chain_b[s], data.X_WF[sp.b.frame] * sp.b.offset_F,
+                                          move);
+      // Rounding allowance: the bound is a sum of norms of rounded vectors.
+      displacement_(j, s) = bound * (1.0 + 1e-9) + 1e-12;
+    }
+    for (int k = 0; k < n_pairs; ++k) {
+      const ClearancePair& p = clearances_.pairs()[k];
+      if (!pair_active(p, tau_[j])) continue;
+      ++candidates_;
+      const double g = pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
+      direct_g_(j, k) = g;
+      const double D = displacement_(j, p.sphere);
+      if (g + D < 0.0 && setup_ == BounceSetup::kOk) {
+        setup_ = BounceSetup::kClearanceInfeasible;
+        why << "no collision-free bounce posture: " << clearances_.pair_name(k)
+            << " is short at τ = " << tau_[j] << " for every bounce posture within the bounds ("
+            << "clearance " << g << " m on the direct movement, which the bounce can change by "
+            << "at most " << D << " m)";
+        setup_message_ = why.str();
+      }
+      if (g - D <= spec_.screening_margin) screened_.push_back({j, k});
+    }
+  }
+}
+
+void BouncePostureProblem::build_structure() {
+  const int n_spheres = static_cast<int>(clearances_.spheres().size());
+  const BounceVariables& v = spec_.variables;
+  // Variables that move each sphere: those driving a joint of its chains.
+  std::vector<std::vector<int>> sphere_columns(n_spheres);
+  for (int s = 0; s < n_spheres; ++s) {
+    const CollisionSphere& sp = clearances_.spheres()[s];
+    std::vector<bool> joint_used(static_cast<size_t>(kin_.dof()), false);
+    if (sp.u != 1.0)
+      for (const ChainLink& l : joint_chain(kin_, sp.a.frame)) joint_used[l.joint] = true;
+    if (sp.u != 0.0)
+      for (const ChainLink& l : joint_chain(kin_, sp.b.frame)) joint_used[l.joint] = true;
+    for (int c = 0; c < v.variables(); ++c)
+      for (int k = 0; k < kin_.dof(); ++k)
+        if (joint_used[k] && v.map(k, c) > 0.0) {
+          sphere_columns[s].push_back(c);
+          break;
+        }
+  }
+  pair_columns_.assign(static_cast<size_t>(clearances_.size()), {});
+  for (int k = 0; k < clearances_.size(); ++k)
+    pair_columns_[k] = sphere_columns[clearances_.pairs()[k].sphere];
+  update_working_structure();
+}
+
+void BouncePostureProblem::update_working_structure() {
+  structure_ = {};
+  for (int r = 0; r < num_constraints(); ++r)
+    for (int c : pair_columns_[working(r).pair]) {
+      structure_.rows.push_back(r);
+      structure_.cols.push_back(c);
+    }
+  std::vector<bool> used(tau_.size(), false);
+  for (int r = 0; r < num_constraints(); ++r) used[working(r).sample] = true;
+  active_samples_.clear();
+  for (int j = 0; j < samples(); ++j)
+    if (used[j]) active_samples_.push_back(j);
+  y_ = Eigen::VectorXd();  // forget the cached point
+  jacobian_current_ = false;
+}
+
+void BouncePostureProblem::set_working_set(std::vector<int> indices) {
+  std::sort(indices.begin(), indices.end());
+  indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
+  for (int i : indices)
+    if (i < 0 || i >= static_cast<int>(screened_.size()))
+      throw std::out_of_range("BouncePostureProblem::set_working_set: index " +
+                              std::to_string(i) + " outside [0, " +
+                              std::to_string(screened_.size()) + ")");
+  working_ = std::move(indices);
+  update_working_structure();
+}
+
+void BouncePostureProblem::set_start(const Eigen::VectorXd& y) {
+  if (y.size() != num_variables())
+    throw std::invalid_argument("BouncePostureProblem::set_start: y has " +
+                                std::to_string(y.size()) + " values, expected " +
+                                std::to_string(num_variables()));
+  y0_ = y.cwiseMax(y_lo_).cwiseMin(y_hi_);
+}
+
+Eigen::VectorXd BouncePostureProblem::screened_clearances(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd theta_b = bounce_posture(y);
+  Eigen::VectorXd g(static_cast<Eigen::Index>(screened_.size()));
+  KinematicsData data = kin_.make_data();
+  int current = -1;
+  for (size_t r = 0; r < screened_.size(); ++r) {
+    const BounceConstraint& c = screened_[r];  // ordered by sample
+    if (c.sample != current) kin_.forward(composite(c.sample, theta_b), data);
+    current = c.sample;
+    g[static_cast<Eigen::Index>(r)] = pair_clearance(
+        clearances_, c.pair, sphere_center(data, clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
+  }
+  return g;
+}
+
+// ---------------------------------------------------------------------------------------------
+// NLP callbacks.
+
+void BouncePostureProblem::bounds(Eigen::Ref<Eigen::VectorXd> x_lower,
+                                  Eigen::Ref<Eigen::VectorXd> x_upper,
+                                  Eigen::Ref<Eigen::VectorXd> g_lower,
+                                  Eigen::Ref<Eigen::VectorXd> g_upper) const {
+  x_lower = y_lo_;
+  x_upper = y_hi_;
+  g_lower.setConstant(spec_.constraint_floor);
+  g_upper.setConstant(kNlpInfinity);
+}
+
+Eigen::VectorXd BouncePostureProblem::composite(int sample, const Eigen::VectorXd& theta_b) const {
+  return direct_.col(sample) + shape_[sample] * (theta_b - q0_);
+}
+
+void BouncePostureProblem::new_point(const Eigen::VectorXd& y) {
+  if (y.size() != num_variables())
+    throw std::invalid_argument("BouncePostureProblem::new_point: y has " +
+                                std::to_string(y.size()) + " values, expected " +
+                                std::to_string(num_variables()));
+  y_ = y;
+  theta_b_ = bounce_posture(y);
+  for (int j : active_samples_) kin_.forward(composite(j, theta_b_), data_[j]);
+  g_.resize(num_constraints());
+  for (int r = 0; r < num_constraints(); ++r) {
+    const BounceConstraint& c = working(r);
+    g_[r] = pair_clearance(clearances_, c.pair,
+                           sphere_center(data_[c.sample],
+                                         clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
+  }
+  jacobian_current_ = false;
+}
+
+double BouncePostureProblem::objective() {
+  // (16) over the joints that depend on y: the fixed ones add a constant.
+  double f = 0.0;
+  for (int k = 0; k < kin_.dof(); ++k)
+    if (spec_.variables.map.row(k).any()) {
+      const double e = theta_b_[k] - q0_[k];
+      f += lambda_[k] * e * e;
+    }
+  return f;
+}
+
+void BouncePostureProblem::gradient(Eigen::Ref<Eigen::VectorXd> grad) {
+  const Eigen::VectorXd w = 2.0 * lambda_.cwiseProduct(theta_b_ - q0_);
+  grad = spec_.variables.map.transpose() * w;
+}
+
+void BouncePostureProblem::constraints(Eigen::Ref<Eigen::VectorXd> g) { g = g_; }
+
+void BouncePostureProblem::evaluate_jacobians() {
+  const int dof = kin_.dof();
+  g_rows_.resize(static_cast<size_t>(num_constraints()));
+  Eigen::Matrix3Xd J(3, dof);
+  for (int r = 0; r < num_constraints(); ++r) {
+    const BounceConstraint& c = working(r);
+    const ClearancePair& p = clearances_.pairs()[c.pair];
+    const CollisionSphere& sp = clearances_.spheres()[p.sphere];
+    const Obstacle& o = clearances_.obstacles()[p.obstacle];
+    const KinematicsData& data = data_[c.sample];
+    const SignedDistance sd = signed_distance(o.shape, o.X_WO, sphere_center(data, sp));
+    sphere_jacobian(kin_, data, sp, J);
+    // dg/dθ_b = ∇dᵀ · J_centre(q_j) · s_j   (dq_j/dθ_b = s_j·I)
+    g_rows_[r] = shape_[c.sample] * (sd.gradient.transpose() * J);
+  }
+  jacobian_current_ = true;
+}
+
+void BouncePostureProblem::jacobian_values(Eigen::Ref<Eigen::VectorXd> values) {
+  if (!jacobian_current_) evaluate_jacobians();
+  const Eigen::MatrixXd& M = spec_.variables.map;
+  Eigen::Index e = 0;
+  for (int r = 0; r < num_constraints(); ++r)
+    for (int c : pair_columns_[working(r).pair])
+      values[e++] = g_rows_[r].dot(M.col(c));  // chain rule through θ_b = offset + M·y
+}
+
+std::string BouncePostureProblem::constraint_name(int index) const {
+  const BounceConstraint& c = working(index);
+  std::ostringstream out;
+  out << "clearance " << clearances_.pair_name(c.pair) << " at sample " << c.sample
+      << " (τ = " << tau_[c.sample] << ")";
+  return out.str();
+}
+
+double BouncePostureProblem::displacement_bound(int sample, int sphere) const {
+  return displacement_(sample, sphere);
+}
+
+double BouncePostureProblem::direct_clearance(int sample, int pair) const {
+  return direct_g_(sample, pair);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Solve and re-check.
+
+const char* to_string(BounceStatus status) {
+  switch (status) {
+    case BounceStatus::kOk:
+      return "ok";
+    case BounceStatus::kDirectOutOfLimits:
+      return "direct_out_of_limits";
+    case BounceStatus::kLimitsInfeasible:
+      return "limits_infeasible";
+    case BounceStatus::kInfeasible:
+      return "infeasible";
+    case BounceStatus::kSolverFailed:
+      return "solver_failed";
+    case BounceStatus::kRecheckFailed:
+      return "recheck_failed";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Every active pair at every sample of `problem` at θ_b, and the joint limits: the smallest
+// clearance and where; false with a reason when something is short.
+bool recheck(const BouncePostureProblem& problem, const Kinematics& kin,
+             const ClearanceSet& set, const Eigen::VectorXd& theta_b, BounceResult& out) {
+  KinematicsData data = kin.make_data();
+  out.min_clearance = kInf;
+  std::ostringstream why;
+  for (int j = 0; j < problem.samples(); ++j) {
+    const Eigen::VectorXd q = problem.composite(j, theta_b);
+    for (int k = 0; k < q.size(); ++k)
+      if ((q[k] < problem.limit_lower()[k] - 1e-12 || q[k] > problem.limit_upper()[k] + 1e-12) &&
+          why.tellp() == 0)
+        why << "joint " << k + 1 << " at " << q[k] << " rad leaves ["
+            << problem.limit_lower()[k] << ", " << problem.limit_upper()[k] << "] at τ = "
+            << problem.tau(j);
+    if (j == 0 || j + 1 == problem.samples()) continue;  // the start and target postures
+    kin.forward(q, data);
+    for (int k = 0; k < set.size(); ++k) {
+      const ClearancePair& p = set.pairs()[k];
+      if (!pair_active(p, problem.tau(j))) continue;
+      const double g = pair_clearance(set, k, sphere_center(data, set.spheres()[p.sphere]));
+      if (g < out.min_clearance) {
+        out.min_clearance = g;
+        out.min_clearance_pair = set.pair_name(k);
+        out.min_clearance_tau = problem.tau(j);
+      }
+    }
+  }
+  if (out.min_clearance < 0.0 && why.tellp() == 0)
+    why << "clearance " << out.min_clearance_pair << " short by " << -out.min_clearance
+        << " m at τ = " << out.min_clearance_tau << " at the solver's bounce posture";
+  if (why.tellp() == 0) return true;
+  out.message = why.str();
+  return false;
+}
+
+}  // namespace
+
+BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& clearances,
+                                  const Phase& direct, const BounceSpec& spec,
+                                  const SolverOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto finish = [&](BounceResult& r, BounceStatus status) -> BounceResult& {
+    r.status = status;
+    r.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                           started)
+                     .count();
+    return r;
+  };
+  BounceResult out;
+  out.theta_b = direct.start_position();
+  out.record.name = "bounce posture";
+  out.record.phase = "transport";
+  BounceSpec current = spec;
+  current.constraint_floor = std::max(spec.constraint_floor, options.constraint_tolerance);
+  BouncePostureProblem problem(kin, clearances, direct, current);
+  out.constraints_before = problem.candidate_constraints();
+  out.constraints_after = static_cast<int>(problem.screened().size());
+  out.record.variables = problem.num_variables();
+  out.message = problem.setup_message();
+  switch (problem.setup()) {
+    case BounceSetup::kOk:
+      out.message.clear();
+      break;
+    case BounceSetup::kDirectOutOfLimits:
+      return finish(out, BounceStatus::kDirectOutOfLimits);
+    case BounceSetup::kLimitsInfeasible:
+      return finish(out, BounceStatus::kLimitsInfeasible);
+    case BounceSetup::kClearanceInfeasible:
+      return finish(out, BounceStatus::kInfeasible);
+  }
+
+  // The least-cost point, if it clears every screened pair, is the optimum: no IPOPT. Else
+  // the working set starts with the screened pairs within the band there and at the start,
+  // and grows by the pairs within the band wherever a solve leaves some pair short.
+  Eigen::VectorXd y = problem.least_cost();
+  Eigen::VectorXd g = problem.screened_clearances(y);
+  std::vector<bool> in_set(static_cast<size_t>(g.size()), false);
+  std::vector<int> working;
+  const auto add_within = [&](double band) {
+    for (Eigen::Index r = 0; r < g.size(); ++r)
+      if (!in_set[static_cast<size_t>(r)] && g[r] <= band) {
+        in_set[static_cast<size_t>(r)] = true;
+        working.push_back(static_cast<int>(r));
+      }
+  };
+  bool settled = g.size() == 0 || g.minCoeff() >= 0.0;
+  if (!settled) {
+    add_within(spec.working_band);
+    y = problem.start();
+    g = problem.screened_clearances(y);
+    add_within(spec.working_band);
+  }
+  out.solver_status = SolveStatus::kSolved;  // until IPOPT says otherwise
+  for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
+    problem.set_working_set(working);
+    problem.set_start(y);
+    const SolveResult r = solve_ipopt(problem, options);
+    ++out.solves;
+    out.solver_status = r.status;
+    out.record.iterations += r.iterations;
+    out.record.solve_ms += r.solve_ms;
+    out.record.max_violation = r.max_violation;
+    out.derivative_errors.insert(out.derivative_errors.end(), r.derivative_errors.begin(),
+                                 r.derivative_errors.end());
+    if (!succeeded(r.status)) {
+      out.record.status = r.status;
+      out.record.constraints = problem.num_constraints();
+      out.constraints_working = problem.num_constraints();
+      if (r.status == SolveStatus::kInfeasible) {
+        out.message = "no collision-free bounce posture: IPOPT found the problem locally "
+                      "infeasible (" + r.message + ")";
+        return finish(out, BounceStatus::kInfeasible);
+      }
+      out.message = "solver status " + std::string(to_string(r.status)) + " (" + r.message + ")";
+      return finish(out, BounceStatus::kSolverFailed);
+    }
+    // IPOPT may relax bounds by ~1e-8: clamp so that the folded limits hold exactly.
+    y = r.x.cwiseMax(problem.lower()).cwiseMin(problem.upper());
+    g = problem.screened_clearances(y);
+    settled = true;
+    for (Eigen::Index k = 0; k < g.size(); ++k)
+      if (!in_set[static_cast<size_t>(k)] && g[k] < 0.0) settled = false;
+    if (!settled) add_within(spec.working_band);
+  }
+  out.record.status = out.solver_status;
+  out.record.constraints = static_cast<int>(working.size());
+  out.constraints_working = static_cast<int>(working.size());
+  if (!settled) {
+    out.message = "the working set of clearance constraints did not settle in " +
+                  std::to_string(spec.max_working_rounds) + " IPOPT runs";
+    return finish(out, BounceStatus::kSolverFailed);
+  }
+  out.y = y;
+  out.theta_b = problem.bounce_posture(y);
+  problem.new_point(y);
+  out.record.objective = problem.objective();
+  if (!recheck(problem, kin, clearances, out.theta_b, out))
+    return finish(out, BounceStatus::kRecheckFailed);
+  return finish(out, BounceStatus::kOk);
+}
+
+bool direct_movement_collides(const Kinematics& kin, const ClearanceSet& clearances,
+                              const Phase& direct, int steps, int factor, PhaseCheck* check) {
+  // Clearances only: the joint limits of the direct movement are not the bounce's business.
+  const Eigen::VectorXd unbounded = Eigen::VectorXd::Constant(direct.dof(), kInf);
+  const PhaseCheck c = check_phase(direct, steps, factor, kin, clearances, -unbounded, unbounded);
+  if (check != nullptr) *check = c;
+  return c.min_clearance < 0.0;
+}
+
+}  // namespace hump

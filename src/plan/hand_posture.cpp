@@ -1,0 +1,118 @@
+#include "hump/plan/hand_posture.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "hump/robot/hand.hpp"
+
+namespace hump {
+
+namespace {
+
+// Flexion range shared by the three fingers (rad): the tightest limits, shrunk by the margin.
+std::pair<double, double> flexion_range(const RobotModel& robot, const PlannerSettings& s) {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k) {
+    lo = std::max(lo, robot.q_min[robot.finger_index(k)] + s.limit_margin);
+    hi = std::min(hi, robot.q_max[robot.finger_index(k)] - s.limit_margin);
+  }
+  if (!(lo < hi))
+    throw std::invalid_argument("hand posture: finger flexion range is empty after the limit "
+                                "margin of " + std::to_string(s.limit_margin) + " rad");
+  return {lo, hi};
+}
+
+std::string mm(double metres) {
+  std::ostringstream os;
+  os.precision(4);
+  os << metres * 1e3 << " mm";
+  return os.str();
+}
+
+Eigen::VectorXd hand_posture(const RobotModel& robot, double flexion) {
+  Eigen::VectorXd h(RobotModel::kHandJoints);
+  const int s = robot.spread_index();
+  h[0] = std::clamp(0.0, robot.q_min[s], robot.q_max[s]);
+  h.tail(3).setConstant(flexion);
+  return h;
+}
+
+}  // namespace
+
+GripRange barrett_grip_range(const RobotModel& robot, const PlannerSettings& settings) {
+  const auto [lo, hi] = flexion_range(robot, settings);
+  const BarrettHand& hand = robot.hand;
+  GripRange r;
+  r.widest = std::min(hand.max_aperture, barrett_grip_width(hand, lo));
+  // The width falls with flexion up to the first local minimum (the distal links then turn
+  // back out); the closure is only solved on that falling branch.
+  const int kScan = 2000;
+  double previous = barrett_grip_width(hand, lo);
+  r.narrowest = previous;
+  for (int i = 1; i <= kScan; ++i) {
+    const double w = barrett_grip_width(hand, lo + (hi - lo) * i / kScan);
+    if (w > previous) break;
+    r.narrowest = previous = w;
+  }
+  r.narrowest = std::max(r.narrowest, 0.0);
+  return r;
+}
+
+PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
+                            const PlannerSettings& settings) {
+  if (!std::isfinite(object_width) || !(object_width > 0.0))
+    throw std::invalid_argument("plan_power_grasp: object width " + std::to_string(object_width) +
+                                " m must be positive");
+  if (!(settings.grip_width_ratio >= 1.0))
+    throw std::invalid_argument("plan_power_grasp: grip_width_ratio " +
+                                std::to_string(settings.grip_width_ratio) +
+                                " must be at least 1 (the grip opens wider than the object)");
+  if (!(settings.preshape_extra >= 0.0))
+    throw std::invalid_argument("plan_power_grasp: preshape_extra " +
+                                std::to_string(settings.preshape_extra) + " rad must be ≥ 0");
+  const auto [lo, hi] = flexion_range(robot, settings);
+  const GripRange range = barrett_grip_range(robot, settings);
+  if (object_width > range.widest || object_width < range.narrowest)
+    throw std::domain_error("plan_power_grasp: object width " + mm(object_width) +
+                            " is outside the hand's grip range [" + mm(range.narrowest) + ", " +
+                            mm(range.widest) + "]");
+
+  PowerGrasp g;
+  g.object_width = object_width;
+  g.grip_width = std::min(settings.grip_width_ratio * object_width, range.widest);
+  // grip_width ≤ width at `lo`, so the closure angle on the falling branch is ≥ lo.
+  g.flexion = std::clamp(barrett_closure_angle(robot.hand, g.grip_width, hi), lo, hi);
+  g.palm_distance = barrett_palm_distance(robot.hand, g.flexion);
+  g.grasp = hand_posture(robot, g.flexion);
+  g.preshape = hand_posture(robot, std::max(g.flexion - settings.preshape_extra, lo));
+  g.release = g.preshape;
+  return g;
+}
+
+double shape_extent(const Shape& shape, const Eigen::Vector3d& u_O) {
+  const double n = u_O.norm();
+  if (!(n > 0.0)) throw std::invalid_argument("shape_extent: direction must be non-zero");
+  const Eigen::Vector3d u = u_O / n;
+  if (const auto* box = std::get_if<Box>(&shape)) return box->size.dot(u.cwiseAbs());
+  if (const auto* cyl = std::get_if<Cylinder>(&shape)) {
+    const double axial = std::abs(u.z());
+    return 2.0 * cyl->radius * std::sqrt(std::max(0.0, 1.0 - axial * axial)) +
+           cyl->height * axial;
+  }
+  return 2.0 * std::get<Sphere>(shape).radius;
+}
+
+double grasp_width(const Object& object, const GraspSpec& grasp) {
+  const double w = grasp.width ? *grasp.width
+                               : shape_extent(object.shape, grasp.X_OG.linear().col(1));
+  if (!std::isfinite(w) || !(w > 0.0))
+    throw std::invalid_argument("grasp_width: object '" + object.name + "' has width " +
+                                std::to_string(w) + " m across the fingers; expected > 0");
+  return w;
+}
+
+}  // namespace hump

@@ -1,0 +1,466 @@
+// Algorithm 1 of the paper, movement by movement. Every phase: target posture NLP → closed
+// form → timing → (transport: bounce NLP when the direct movement collides) → dense check.
+#include "hump/plan/planner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "hump/plan/bounce_posture.hpp"
+#include "hump/plan/hand_posture.hpp"
+#include "hump/plan/phase_check.hpp"
+#include "hump/plan/target_posture.hpp"
+
+namespace hump {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// An object in the hand: its pose in the palm frame, its grasp, its covering spheres.
+struct Held {
+  std::string object;
+  Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
+  PowerGrasp grasp;
+  std::vector<CollisionSphere> spheres;
+};
+
+// What stays fixed while a task is planned.
+struct Context {
+  const Problem& problem;
+  const RobotModel& robot;
+  const PlannerSettings& settings;
+  Kinematics kin;
+  TimingOptions timing;
+};
+
+TimingOptions timing_options(const RobotModel& robot, const PlannerSettings& s) {
+  TimingOptions o;
+  o.n_min = s.n_min;
+  o.n_max = s.n_max;
+  o.q_min = robot.q_min;
+  o.q_max = robot.q_max;
+  o.lambda = s.lambda.size() == robot.dof() ? s.lambda : Eigen::VectorXd::Ones(robot.dof());
+  o.omega_max = robot.omega_max;
+  o.alpha_max = robot.alpha_max;
+  o.units = s.timing_units;
+  o.epsilon_t = s.epsilon_t;
+  return o;
+}
+
+// A failure of the current movement, recorded where it happened.
+struct Failure {
+  std::string phase, nlp, reason;
+};
+
+// One planned phase before it is stored: the closed form and its timing.
+struct TimedPhase {
+  std::optional<Phase> phase;
+  TimingResult timing;
+  bool bounce_used = false;
+  PhaseCheck check;
+};
+
+// Palm pose after forward kinematics of q.
+Eigen::Isometry3d palm_pose(const Context& c, const Eigen::VectorXd& q) {
+  KinematicsData d = c.kin.make_data();
+  c.kin.forward(q, d);
+  return d.X_WF[c.kin.palm_frame()];
+}
+
+// Target posture for a required palm pose, or the failure.
+std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::string& phase,
+                                              const Eigen::VectorXd& start,
+                                              const Eigen::VectorXd& hand,
+                                              const Eigen::Isometry3d& X_WP, ClearanceSet cs,
+                                              MovementResult& m, Failure& fail) {
+  TargetPostureRequest req;
+  req.robot = &c.robot;
+  req.start = start;
+  req.hand = hand;
+  req.X_WP = X_WP;
+  req.clearances = std::move(cs);
+  req.phase = phase;
+  const TargetPostureResult r = solve_target_posture(req, c.settings);
+  m.nlps.push_back(r.record);
+  if (!r.ok()) {
+    fail = {phase, "target posture",
+            std::string("target ") + to_string(r.status) + (r.message.empty() ? "" : ": " + r.message)};
+    return std::nullopt;
+  }
+  return r.posture;
+}
+
+// Times a phase whose shape is given as a function of its duration.
+std::optional<TimingResult> time_phase(const Context& c, const std::string& name,
+                                       const PhaseFactory& factory, Failure& fail) {
+  TimingResult t = compute_timing(factory, c.timing, 1.0);
+  if (t.status == TimingStatus::kZeroMovement) return t;
+  if (!t) {
+    fail = {name, "timing", std::string("timing law: ") + std::string(to_string(t.status))};
+    return std::nullopt;
+  }
+  return t;
+}
+
+// The transport: direct movement, and when it collides a bounce posture (Algorithm 1, 17–19),
+// then the dense check; a dense-check failure is repaired by denser constraints and a margin.
+std::optional<TimedPhase> plan_transport(const Context& c, const JointState& start,
+                                         const JointState& end, MovementType type,
+                                         const ClearanceSet& cs, bool avoid, MovementResult& m,
+                                         Failure& fail) {
+  const PhaseFactory direct_of = [&](double T) { return Phase::direct(start, end, T); };
+  const auto timing = time_phase(c, "transport", direct_of, fail);
+  if (!timing) return std::nullopt;
+  TimedPhase out;
+  out.timing = *timing;
+  if (timing->status == TimingStatus::kZeroMovement) return out;  // nothing to move
+  const int steps = timing->steps;
+  const int factor = std::max(10, c.settings.dense_check_factor);
+  Phase direct = direct_of(timing->final_duration);
+  out.check = check_phase(direct, steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
+  if (out.check.ok) {
+    out.phase = direct;
+    return out;
+  }
+  if (!avoid) {
+    fail = {"transport", "", "direct movement fails the check and obstacle avoidance is off: " +
+                                 out.check.reason};
+    return std::nullopt;
+  }
+  BounceSpec spec = make_bounce_spec(c.robot, c.settings, type, start.q, steps);
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const BounceResult b = solve_bounce_posture(c.kin, cs, direct, spec, c.settings.bounce_solver);
+    m.nlps.push_back(b.record);
+    if (!b) {
+      fail = {"transport", "bounce posture",
+              std::string("no collision-free bounce posture (") + to_string(b.status) + ")" +
+                  (b.message.empty() ? "" : ": " + b.message)};
+      return std::nullopt;
+    }
+    // The composite changes the joint speeds: time it again with the bounce fixed.
+    const Bounce bounce = b.bounce(c.settings.bounce_time);
+    const PhaseFactory composite_of = [&](double T) {
+      return Phase::composite(start, end, bounce, T);
+    };
+    const auto t2 = time_phase(c, "transport", composite_of, fail);
+    if (!t2) return std::nullopt;
+    Phase composite = composite_of(t2->final_duration);
+    out.check = check_phase(composite, t2->steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
+    out.timing = *t2;
+    out.bounce_used = true;
+    if (out.check.ok) {
+      out.phase = composite;
+      return out;
+    }
+    // Repair: constraints between the samples and a margin for what was missed, on the
+    // direct movement of the new duration.
+    direct = direct_of(t2->final_duration);
+    spec.steps = t2->steps;
+    spec.substeps = std::min(16, spec.substeps * 2);
+    spec.constraint_floor += std::max(0.0, -out.check.min_clearance) + 0.002;
+  }
+  fail = {"transport", "bounce posture", "dense check still fails after repair: " + out.check.reason};
+  return std::nullopt;
+}
+
+// A direct approach (26) or retreat (29): timed, then densely checked.
+std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string& name,
+                                            const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                                            const ClearanceSet& cs, Failure& fail) {
+  const bool approach = name == "approach";
+  const PhaseFactory of = [&](double T) {
+    return approach ? Phase::approach(q0, q1, T) : Phase::retreat(q0, q1, T);
+  };
+  const auto timing = time_phase(c, name, of, fail);
+  if (!timing) return std::nullopt;
+  TimedPhase out;
+  out.timing = *timing;
+  if (timing->status == TimingStatus::kZeroMovement) return out;
+  Phase p = of(timing->final_duration);
+  out.check = check_phase(p, timing->steps, std::max(10, c.settings.dense_check_factor), c.kin, cs,
+                          c.robot.q_min, c.robot.q_max);
+  if (!out.check.ok) {
+    fail = {name, "", "dense check: " + out.check.reason};
+    return std::nullopt;
+  }
+  out.phase = p;
+  return out;
+}
+
+// Stores a timed phase in the movement with its samples and palm path.
+void store_phase(const Context& c, const std::string& name, TimedPhase&& tp, double& clock,
+                 MovementResult& m) {
+  if (!tp.phase) return;  // zero movement: nothing to execute
+  const Phase& p = *tp.phase;
+  PhaseResult r{name, p, tp.timing, clock, p.sample(tp.timing.steps), {}, tp.bounce_used,
+                tp.check.min_clearance, tp.check.min_pair};
+  KinematicsData d = c.kin.make_data();
+  r.palm.resize(3, r.samples.samples());
+  for (int i = 0; i < r.samples.samples(); ++i) {
+    c.kin.forward(r.samples.q.col(i), d);
+    r.palm.col(i) = c.kin.point(d, kPalm);
+  }
+  clock += p.duration();
+  m.phases.push_back(std::move(r));
+}
+
+// Measures of the palm path over all phases, resampled at 1 kHz from the closed forms.
+Measures movement_measures(const Context& c, const MovementResult& m) {
+  std::vector<double> t;
+  std::vector<Eigen::Vector3d> p;
+  KinematicsData d = c.kin.make_data();
+  JointSample s;
+  double offset = 0.0;
+  for (const PhaseResult& ph : m.phases) {
+    const double T = ph.trajectory.duration();
+    const int n = std::max(4, static_cast<int>(std::ceil(T * 1000.0)));
+    for (int i = (t.empty() ? 0 : 1); i <= n; ++i) {
+      ph.trajectory.evaluate(T * i / n, s);
+      c.kin.forward(s.q, d);
+      t.push_back(offset + T * i / n);
+      p.push_back(c.kin.point(d, kPalm));
+    }
+    offset += T;
+  }
+  if (t.size() < 4) return {};
+  Eigen::VectorXd tv = Eigen::Map<Eigen::VectorXd>(t.data(), static_cast<Eigen::Index>(t.size()));
+  Eigen::Matrix3Xd pm(3, static_cast<Eigen::Index>(p.size()));
+  for (size_t i = 0; i < p.size(); ++i) pm.col(static_cast<Eigen::Index>(i)) = p[i];
+  return measure(HandPath(tv, pm));
+}
+
+// The robot's posture with its hand part replaced.
+Eigen::VectorXd with_hand(const RobotModel& robot, Eigen::VectorXd q, const Eigen::VectorXd& hand) {
+  q.tail(RobotModel::kHandJoints) = hand;
+  (void)robot;
+  return q;
+}
+
+}  // namespace
+
+const char* to_string(MovementType type) {
+  switch (type) {
+    case MovementType::kMove: return "move";
+    case MovementType::kPick: return "pick";
+    case MovementType::kPlace: return "place";
+  }
+  return "?";
+}
+
+namespace {
+
+// Plans one movement from `state`; updates the scene and the held object on success.
+MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointState& state,
+                             Scene& scene, std::optional<Held>& held, double& clock) {
+  const auto t0 = Clock::now();
+  MovementResult m;
+  m.name = spec.name;
+  m.type = spec.type;
+  Failure fail;
+  const RobotModel& robot = c.robot;
+  const PlannerSettings& s = c.settings;
+  auto finish = [&](bool ok) {
+    m.ok = ok;
+    if (!ok) {
+      m.failure_phase = fail.phase;
+      m.failure_nlp = fail.nlp;
+      m.failure_reason = fail.reason;
+      m.phases.clear();  // never hand out what was not fully planned and checked
+    } else {
+      m.measures = movement_measures(c, m);
+      m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
+      state = m.end_state;
+    }
+    m.solve_ms = ms_since(t0);
+    return m;
+  };
+  auto clearances = [&](TargetClearanceSpec cs) {
+    cs.obstacle_clearance = spec.obstacle_clearance;
+    if (held) {
+      cs.held_object = held->object;
+      cs.held_spheres = held->spheres;
+    }
+    return make_target_clearances(robot, scene, cs, s);
+  };
+
+  // --- targets: the palm poses of the transport, approach and retreat ends, and the hands.
+  Eigen::Isometry3d X_WT;  // target frame of the grasp or place (or move)
+  double palm_distance = 0.0;
+  Eigen::VectorXd hand_tran, hand_app, hand_ret;
+  const Eigen::VectorXd hand_now = state.q.tail(RobotModel::kHandJoints);
+  std::optional<PowerGrasp> grasp;
+  const Object* object = nullptr;
+  if (spec.type == MovementType::kPick) {
+    object = scene.find_object(spec.object);
+    const GraspSpec* gs = c.problem.find_grasp(spec.object);
+    const GraspSpec default_grasp;
+    if (!object) {
+      fail = {"transport", "", "no object named " + spec.object};
+      return finish(false);
+    }
+    try {
+      grasp = plan_power_grasp(robot, grasp_width(*object, gs ? *gs : default_grasp), s);
+    } catch (const std::exception& e) {
+      fail = {"approach", "hand posture", e.what()};
+      return finish(false);
+    }
+    X_WT = object->X_WO * (gs ? gs->X_OG : default_grasp.X_OG);
+    palm_distance = grasp->palm_distance;
+    hand_tran = spec.approach ? grasp->preshape : grasp->grasp;
+    hand_app = grasp->grasp;
+    hand_ret = grasp->held();
+  } else if (spec.type == MovementType::kPlace) {
+    if (!held) {
+      fail = {"transport", "", "nothing is held to place"};
+      return finish(false);
+    }
+    const Target* target = scene.find_target(spec.target);
+    if (!target) {
+      fail = {"transport", "", "no target named " + spec.target};
+      return finish(false);
+    }
+    X_WT = target->X_WT;
+    palm_distance = held->grasp.palm_distance;
+    hand_tran = held->grasp.held();
+    hand_app = held->grasp.held();
+    hand_ret = held->grasp.release;
+  } else {
+    hand_tran = spec.hand ? *spec.hand : hand_now;
+  }
+
+  // --- move: one transport to a pose or a posture.
+  if (spec.type == MovementType::kMove) {
+    Eigen::VectorXd q_tar;
+    const ClearanceSet cs = clearances({});
+    if (spec.posture) {
+      q_tar = with_hand(robot, *spec.posture, hand_tran);
+    } else {
+      const Target* target = scene.find_target(spec.target);
+      if (!target) {
+        fail = {"transport", "", "no target named " + spec.target};
+        return finish(false);
+      }
+      auto q = target_posture(c, "transport", state.q, hand_tran, target->X_WT, cs, m, fail);
+      if (!q) return finish(false);
+      q_tar = *q;
+    }
+    auto tran = plan_transport(c, state, JointState::at_rest(q_tar), spec.type, cs,
+                               spec.avoid_obstacles, m, fail);
+    if (!tran) return finish(false);
+    store_phase(c, "transport", std::move(*tran), clock, m);
+    return finish(true);
+  }
+
+  // --- pick / place: target postures of each phase, in order, each from the previous one.
+  const bool pick = spec.type == MovementType::kPick;
+  const Eigen::Isometry3d X_WT_tran = spec.approach ? approach_start_pose(X_WT, *spec.approach) : X_WT;
+  TargetClearanceSpec near_target;  // clearances where the hand is at the target
+  if (pick) {
+    near_target.target_object = spec.object;
+    near_target.grasping_target = true;
+  } else {
+    near_target.held_on_support = true;
+  }
+  TargetClearanceSpec tran_spec;
+  if (pick) tran_spec.target_object = spec.object;
+  if (!spec.approach) tran_spec = near_target;
+  const ClearanceSet cs_tran = clearances(tran_spec);
+  auto q_tran = target_posture(c, "transport", state.q, hand_tran,
+                               palm_pose_for_target(X_WT_tran, palm_distance), cs_tran, m, fail);
+  if (!q_tran) return finish(false);
+  Eigen::VectorXd q_app = *q_tran;
+  const ClearanceSet cs_app = clearances(near_target);
+  if (spec.approach) {
+    auto q = target_posture(c, "approach", *q_tran, hand_app, palm_pose_for_target(X_WT, palm_distance),
+                            cs_app, m, fail);
+    if (!q) return finish(false);
+    q_app = *q;
+  }
+
+  // Grasp or release at the approach's end: the held object and the scene change.
+  std::optional<Held> held_after = held;
+  Scene scene_after = scene;
+  if (pick) {
+    Held h;
+    h.object = spec.object;
+    h.grasp = *grasp;
+    h.X_PO = palm_pose(c, q_app).inverse() * object->X_WO;
+    h.spheres = cover_held_object(*object, h.X_PO, c.kin.palm_frame(), robot.sphere_inflation,
+                                  robot.palm_sphere_radius);
+    held_after = h;
+  } else {
+    const Eigen::Isometry3d X_WO = palm_pose(c, q_app) * held->X_PO;
+    for (Object& o : scene_after.objects)
+      if (o.name == held->object) o.X_WO = X_WO;
+    held_after.reset();
+  }
+
+  Eigen::VectorXd q_ret = q_app;
+  std::optional<ClearanceSet> cs_ret;
+  if (spec.retreat) {
+    TargetClearanceSpec ret_spec;
+    if (pick) {
+      ret_spec.held_object = held_after->object;
+      ret_spec.held_spheres = held_after->spheres;
+      ret_spec.held_on_support = true;  // the object leaves the table during the retreat
+    } else {
+      ret_spec.target_object = held->object;  // just released: the fingers open around it
+      ret_spec.grasping_target = true;
+    }
+    ret_spec.obstacle_clearance = spec.obstacle_clearance;
+    cs_ret = make_target_clearances(robot, scene_after, ret_spec, s);
+    auto q = target_posture(c, "retreat", q_app, hand_ret,
+                            palm_pose_for_target(retreat_end_pose(X_WT, *spec.retreat), palm_distance),
+                            *cs_ret, m, fail);
+    if (!q) return finish(false);
+    q_ret = *q;
+  }
+
+  // Time the approach first: its start velocity is the transport's end state.
+  std::optional<TimedPhase> app;
+  JointState tran_end = JointState::at_rest(q_app);
+  if (spec.approach) {
+    app = plan_linear_phase(c, "approach", *q_tran, q_app, cs_app, fail);
+    if (!app) return finish(false);
+    tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(*q_tran);
+  }
+  auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, m, fail);
+  if (!tran) return finish(false);
+  std::optional<TimedPhase> ret;
+  if (spec.retreat) {
+    ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail);
+    if (!ret) return finish(false);
+  }
+  store_phase(c, "transport", std::move(*tran), clock, m);
+  if (app) store_phase(c, "approach", std::move(*app), clock, m);
+  if (ret) store_phase(c, "retreat", std::move(*ret), clock, m);
+  held = held_after;
+  scene = scene_after;
+  return finish(true);
+}
+
+}  // namespace
+
+Plan plan_task(const Problem& problem) {
+  const auto t0 = Clock::now();
+  Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
+            timing_options(problem.robot, problem.settings)};
+  Plan plan;
+  JointState state = JointState::at_rest(problem.start_posture);
+  Scene scene = problem.scene;
+  std::optional<Held> held;
+  double clock = 0.0;
+  for (const MovementSpec& spec : problem.task) {
+    plan.movements.push_back(plan_movement(c, spec, state, scene, held, clock));
+    if (!plan.movements.back().ok) break;
+  }
+  plan.solve_ms = ms_since(t0);
+  return plan;
+}
+
+}  // namespace hump

@@ -1,0 +1,28 @@
+// Backend-independent parts of solver.hpp.
+#include "hump/solve/solver.hpp"
+
+namespace hump {
+
+std::string_view to_string(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::kSolved:
+      return "solved";
+    case SolveStatus::kSolvedAcceptable:
+      return "solved_acceptable";
+    case SolveStatus::kInfeasible:
+      return "infeasible";
+    case SolveStatus::kMaxIterations:
+      return "max_iterations";
+    case SolveStatus::kMaxTime:
+      return "max_time";
+    case SolveStatus::kNumericalError:
+      return "numerical_error";
+    case SolveStatus::kProblemError:
+      return "problem_error";
+    case SolveStatus::kSolverError:
+      return "solver_error";
+  }
+  return "unknown";
+}
+
+}  // namespace hump
