@@ -31,3 +31,4 @@ hump_add_slow_run(NAME slow_jacobians TARGET robot_kinematics_test CASES 20000 S
 hump_add_slow_run(NAME slow_sphere_cover TARGET robot_collision_test CASES 5000 SEED 2)
 hump_add_slow_run(NAME slow_trajectory_properties TARGET trajectory_property_test CASES 200000 SEED 3)
 hump_add_slow_run(NAME slow_metrics_properties TARGET metrics_property_test CASES 5000 SEED 4)
+hump_add_slow_run(NAME slow_planner_properties TARGET plan_planner_property_test CASES 1000 SEED 5)

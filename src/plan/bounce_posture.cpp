@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -142,6 +143,9 @@ BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const Clearanc
     throw std::invalid_argument("BouncePostureProblem: the direct phase has " +
                                 std::to_string(direct.dof()) + " joints, the robot " +
                                 std::to_string(dof));
+  if (direct.kind() != PhaseKind::kDirect)
+    throw std::invalid_argument("BouncePostureProblem: expected a direct phase (22), got " +
+                                std::string(to_string(direct.kind())));
   if (spec_.steps < 1 || spec_.substeps < 1)
     throw std::invalid_argument("BouncePostureProblem: steps = " + std::to_string(spec_.steps) +
                                 " and substeps = " + std::to_string(spec_.substeps) +
@@ -167,8 +171,8 @@ BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const Clearanc
                                   " depends on more than one variable");
     if (!(std::isfinite(spec_.q_min[k]) && std::isfinite(spec_.q_max[k]) &&
           spec_.q_min[k] <= spec_.q_max[k]))
-      throw std::invalid_argument("BouncePostureProblem: limits of joint " +
-                                  std::to_string(k + 1) + " are not a finite interval");
+      throw std::invalid_argument("BouncePostureProblem: limits of joint " + std::to_string(k + 1) +
+                                  " are not a finite interval");
   }
   lambda_ = spec_.lambda.size() == 0 ? Eigen::VectorXd::Ones(dof) : spec_.lambda;
   require_size("lambda", lambda_, dof);
@@ -319,22 +323,19 @@ void BouncePostureProblem::screen() {
   direct_g_ = Eigen::MatrixXd::Constant(samples(), n_pairs, std::nan(""));
   screened_.clear();
   candidates_ = 0;
-  if (setup_ == BounceSetup::kDirectOutOfLimits) return;
+  if (setup_ != BounceSetup::kOk) return;  // no bounds to screen with
 
   // Largest |θ_b,k − θ₀,k| over the bounds, per joint.
   Eigen::VectorXd reach(dof);
   const BounceVariables& v = spec_.variables;
-  const bool bounded = setup_ == BounceSetup::kOk;
   for (int k = 0; k < dof; ++k) {
     const int j = variable_of_joint(k);
     if (j < 0) {
       reach[k] = std::abs(v.offset[k] - q0_[k]);
-    } else if (bounded) {
+    } else {
       const double a = v.offset[k] + v.map(k, j) * y_lo_[j] - q0_[k];
       const double b = v.offset[k] + v.map(k, j) * y_hi_[j] - q0_[k];
       reach[k] = std::max(std::abs(a), std::abs(b));
-    } else {
-      reach[k] = kInf;
     }
   }
 
@@ -353,13 +354,13 @@ void BouncePostureProblem::screen() {
       const CollisionSphere& sp = clearances_.spheres()[s];
       double bound = 0.0;
       if (sp.u != 1.0)
-        bound += std::abs(1.0 - sp.u) *
-                 point_displacement_bound(data, chain_a[s], data.X_WF[sp.a.frame] * sp.a.offset_F,
-                                          move);
+        bound +=
+            std::abs(1.0 - sp.u) *
+            point_displacement_bound(data, chain_a[s], data.X_WF[sp.a.frame] * sp.a.offset_F, move);
       if (sp.u != 0.0)
-        bound += std::abs(sp.u) *
-                 point_displacement_bound(data, chain_b[s], data.X_WF[sp.b.frame] * sp.b.offset_F,
-                                          move);
+        bound +=
+            std::abs(sp.u) *
+            point_displacement_bound(data, chain_b[s], data.X_WF[sp.b.frame] * sp.b.offset_F, move);
       // Rounding allowance: the bound is a sum of norms of rounded vectors.
       displacement_(j, s) = bound * (1.0 + 1e-9) + 1e-12;
     }
@@ -367,7 +368,8 @@ void BouncePostureProblem::screen() {
       const ClearancePair& p = clearances_.pairs()[k];
       if (!pair_active(p, tau_[j])) continue;
       ++candidates_;
-      const double g = pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
+      const double g =
+          pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
       direct_g_(j, k) = g;
       const double D = displacement_(j, p.sphere);
       if (g + D < 0.0 && setup_ == BounceSetup::kOk) {
@@ -429,9 +431,8 @@ void BouncePostureProblem::set_working_set(std::vector<int> indices) {
   indices.erase(std::unique(indices.begin(), indices.end()), indices.end());
   for (int i : indices)
     if (i < 0 || i >= static_cast<int>(screened_.size()))
-      throw std::out_of_range("BouncePostureProblem::set_working_set: index " +
-                              std::to_string(i) + " outside [0, " +
-                              std::to_string(screened_.size()) + ")");
+      throw std::out_of_range("BouncePostureProblem::set_working_set: index " + std::to_string(i) +
+                              " outside [0, " + std::to_string(screened_.size()) + ")");
   working_ = std::move(indices);
   update_working_structure();
 }
@@ -454,7 +455,8 @@ Eigen::VectorXd BouncePostureProblem::screened_clearances(const Eigen::VectorXd&
     if (c.sample != current) kin_.forward(composite(c.sample, theta_b), data);
     current = c.sample;
     g[static_cast<Eigen::Index>(r)] = pair_clearance(
-        clearances_, c.pair, sphere_center(data, clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
+        clearances_, c.pair,
+        sphere_center(data, clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
   }
   return g;
 }
@@ -487,9 +489,9 @@ void BouncePostureProblem::new_point(const Eigen::VectorXd& y) {
   g_.resize(num_constraints());
   for (int r = 0; r < num_constraints(); ++r) {
     const BounceConstraint& c = working(r);
-    g_[r] = pair_clearance(clearances_, c.pair,
-                           sphere_center(data_[c.sample],
-                                         clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
+    g_[r] = pair_clearance(
+        clearances_, c.pair,
+        sphere_center(data_[c.sample], clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
   }
   jacobian_current_ = false;
 }
@@ -580,8 +582,8 @@ namespace {
 
 // Every active pair at every sample of `problem` at θ_b, and the joint limits: the smallest
 // clearance and where; false with a reason when something is short.
-bool recheck(const BouncePostureProblem& problem, const Kinematics& kin,
-             const ClearanceSet& set, const Eigen::VectorXd& theta_b, BounceResult& out) {
+bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const ClearanceSet& set,
+             const Eigen::VectorXd& theta_b, BounceResult& out) {
   KinematicsData data = kin.make_data();
   out.min_clearance = kInf;
   std::ostringstream why;
@@ -590,9 +592,8 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin,
     for (int k = 0; k < q.size(); ++k)
       if ((q[k] < problem.limit_lower()[k] - 1e-12 || q[k] > problem.limit_upper()[k] + 1e-12) &&
           why.tellp() == 0)
-        why << "joint " << k + 1 << " at " << q[k] << " rad leaves ["
-            << problem.limit_lower()[k] << ", " << problem.limit_upper()[k] << "] at τ = "
-            << problem.tau(j);
+        why << "joint " << k + 1 << " at " << q[k] << " rad leaves [" << problem.limit_lower()[k]
+            << ", " << problem.limit_upper()[k] << "] at τ = " << problem.tau(j);
     if (j == 0 || j + 1 == problem.samples()) continue;  // the start and target postures
     kin.forward(q, data);
     for (int k = 0; k < set.size(); ++k) {
@@ -622,9 +623,9 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   const auto started = std::chrono::steady_clock::now();
   const auto finish = [&](BounceResult& r, BounceStatus status) -> BounceResult& {
     r.status = status;
-    r.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                           started)
-                     .count();
+    r.total_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+            .count();
     return r;
   };
   BounceResult out;
@@ -688,8 +689,10 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
       out.record.constraints = problem.num_constraints();
       out.constraints_working = problem.num_constraints();
       if (r.status == SolveStatus::kInfeasible) {
-        out.message = "no collision-free bounce posture: IPOPT found the problem locally "
-                      "infeasible (" + r.message + ")";
+        out.message =
+            "no collision-free bounce posture: IPOPT found the problem locally "
+            "infeasible (" +
+            r.message + ")";
         return finish(out, BounceStatus::kInfeasible);
       }
       out.message = "solver status " + std::string(to_string(r.status)) + " (" + r.message + ")";

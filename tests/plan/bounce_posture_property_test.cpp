@@ -85,9 +85,8 @@ TEST(BounceScreening, NeverDropsAPairThatCanComeClose) {
     std::vector<CollisionSphere> spheres = make_collision_spheres(robot, kin);
     if (type == MovementType::kPlace) {
       const Object held{"held", Eigen::Isometry3d::Identity(), random_shape(rng), false};
-      for (const CollisionSphere& s :
-           cover_held_object(held, random_pose(rng, {0.0, 0.0, 0.08}), kin.palm_frame(), 1.25,
-                             0.03))
+      for (const CollisionSphere& s : cover_held_object(held, random_pose(rng, {0.0, 0.0, 0.08}),
+                                                        kin.palm_frame(), 1.25, 0.03))
         spheres.push_back(s);
     }
     KinematicsData data = kin.make_data();
@@ -102,8 +101,7 @@ TEST(BounceScreening, NeverDropsAPairThatCanComeClose) {
                                                 uniform(rng, -0.2, 0.2));
       std::string name = "o";  // (not "o" + …: GCC 12's -Wrestrict false positive)
       name += std::to_string(o);
-      obstacles.push_back({name,
-                           o == 0 ? ObstacleKind::kTarget : ObstacleKind::kObject,
+      obstacles.push_back({name, o == 0 ? ObstacleKind::kTarget : ObstacleKind::kObject,
                            random_shape(rng), random_pose(rng, p)});
     }
     for (const BodyBox& b : robot.shapes.body)
@@ -139,10 +137,10 @@ TEST(BounceScreening, NeverDropsAPairThatCanComeClose) {
           const ClearancePair& pair = set.pairs()[k];
           if (problem.tau(j) > pair.active_until + 1e-12) continue;
           const Obstacle& o = set.obstacles()[pair.obstacle];
-          const double g = signed_distance(o.shape, o.X_WO,
-                                           sphere_center(data, set.spheres()[pair.sphere]))
-                               .distance -
-                           set.spheres()[pair.sphere].radius - pair.clearance;
+          const double g =
+              signed_distance(o.shape, o.X_WO, sphere_center(data, set.spheres()[pair.sphere]))
+                  .distance -
+              set.spheres()[pair.sphere].radius - pair.clearance;
           const double g_direct = problem.direct_clearance(j, k);
           const double bound = problem.displacement_bound(j, pair.sphere);
           ++pairs_checked;
@@ -161,7 +159,7 @@ TEST(BounceScreening, NeverDropsAPairThatCanComeClose) {
   std::cout << "[screening] " << cases << " cases (" << skipped << " without feasible bounds, "
             << certificates << " certified infeasible), " << pairs_checked << " pair values, "
             << dropped_checked << " of dropped pairs; tightest |Δg|/bound " << tightest << "\n";
-  EXPECT_GT(dropped_checked, 0);       // screening did drop pairs
+  EXPECT_GT(dropped_checked, 0);      // screening did drop pairs
   EXPECT_LT(skipped, cases / 2 + 1);  // and most cases were exercised
 }
 

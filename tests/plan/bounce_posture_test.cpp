@@ -1,6 +1,8 @@
 // The bounce posture NLP (17)–(20): variable maps per movement type, derivatives against
 // central differences and IPOPT's checker, the folded joint-limit bounds, and ARoS's right arm
 // avoiding a box that its direct movement sweeps through.
+#include "hump/plan/bounce_posture.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +10,6 @@
 #include <numbers>
 #include <random>
 
-#include "hump/plan/bounce_posture.hpp"
 #include "hump/plan/collision_set.hpp"
 #include "hump/plan/phase_check.hpp"
 #include "hump/robot/aros.hpp"
@@ -53,10 +54,10 @@ struct Sweep {
     scene.objects.back().support = true;
     scene.objects.push_back(make_object("bottle", Cylinder{0.035, 0.2}, {-0.80, 0.70, 0.95}));
     scene.objects.push_back(make_object("ball", Sphere{0.05}, {-0.30, 0.85, 1.30}));
-    if (with_box) scene.objects.push_back(make_object("box", Box{{0.05, 0.05, 0.05}},
-                                                      {-0.58, 0.43, 1.10}));
-    const Phase untimed = Phase::direct(JointState::at_rest(q_start),
-                                        JointState::at_rest(q_target), 1.0);
+    if (with_box)
+      scene.objects.push_back(make_object("box", Box{{0.05, 0.05, 0.05}}, {-0.58, 0.43, 1.10}));
+    const Phase untimed =
+        Phase::direct(JointState::at_rest(q_start), JointState::at_rest(q_target), 1.0);
     TimingOptions t;
     t.q_min = robot.q_min;
     t.q_max = robot.q_max;
@@ -211,13 +212,13 @@ TEST(BouncePostureProblem, JacobianStructureCoversOnlyTheJointsThatMoveTheSphere
     // Upper-arm spheres hang on joints 1–3 (the elbow is frame 3's origin); finger spheres on
     // the whole arm, the spread (not F3's) and their own flexion.
     if (link == "upper_arm") {
-    EXPECT_EQ(per_row[r], 3) << p.constraint_name(r);
+      EXPECT_EQ(per_row[r], 3) << p.constraint_name(r);
     }
     if (link == "f3_distal") {
-    EXPECT_EQ(per_row[r], 8) << p.constraint_name(r);
+      EXPECT_EQ(per_row[r], 8) << p.constraint_name(r);
     }
     if (link == "f1_distal") {
-    EXPECT_EQ(per_row[r], 9) << p.constraint_name(r);
+      EXPECT_EQ(per_row[r], 9) << p.constraint_name(r);
     }
   }
 }
@@ -248,8 +249,8 @@ TEST(BouncePostureProblem, FoldedBoundsAreExactlyTheJointLimitsAtEverySample) {
   // Joint 4 ends 2° inside its 10° maximum (outside the 1° margin, which then applies);
   // joint 2 starts 0.5° from its −95° minimum (inside the margin, which then relaxes); the
   // end velocity of joint 1 makes it overshoot its target.
-  Eigen::VectorXd q0 = m.home, q1 = degrees({-97.4, -85.5, 92.8, 8.0, -50.9, -41.7, 48.0, 0, 30,
-                                             30, 30});
+  Eigen::VectorXd q0 = m.home,
+                  q1 = degrees({-97.4, -85.5, 92.8, 8.0, -50.9, -41.7, 48.0, 0, 30, 30, 30});
   q0[1] = -94.5 * kDeg;
   JointState target = JointState::at_rest(q1);
   target.qd[0] = -0.2;
@@ -263,7 +264,7 @@ TEST(BouncePostureProblem, FoldedBoundsAreExactlyTheJointLimitsAtEverySample) {
     double s_max = 0.0;
     for (int j = 0; j < p.samples(); ++j) s_max = std::max(s_max, p.shape(j));
     if (t_b != 0.5) {
-    EXPECT_GT(s_max, 1.0) << "t_b " << t_b;
+      EXPECT_GT(s_max, 1.0) << "t_b " << t_b;
     }  // the general case matters
     // Within [L, U] up to rounding (a bound met exactly may land an ulp outside).
     const auto within = [&](const Eigen::VectorXd& theta_b, int k) {
@@ -276,8 +277,7 @@ TEST(BouncePostureProblem, FoldedBoundsAreExactlyTheJointLimitsAtEverySample) {
       return true;
     };
     for (int trial = 0; trial < 200; ++trial) {
-      const Eigen::VectorXd theta_b =
-          p.bounce_posture(random_within(p.lower(), p.upper(), rng));
+      const Eigen::VectorXd theta_b = p.bounce_posture(random_within(p.lower(), p.upper(), rng));
       for (int k = 0; k < m.dof(); ++k) {
         ASSERT_TRUE(within(theta_b, k)) << "joint " << k + 1 << " t_b " << t_b;
         EXPECT_GE(theta_b[k], m.q_min[k] - 1e-12);
@@ -318,8 +318,8 @@ TEST(BouncePostureProblem, ReportsAFixedJointOutsideItsFoldedRange) {
   const ClearanceSet set = sw.clearances();
   Eigen::VectorXd q0 = sw.q_start, q1 = sw.q_target;
   q0[7] = q1[7] = 0.2;
-  BounceSpec spec = make_bounce_spec(sw.robot, PlannerSettings{}, MovementType::kPick, q0,
-                                     sw.steps);
+  BounceSpec spec =
+      make_bounce_spec(sw.robot, PlannerSettings{}, MovementType::kPick, q0, sw.steps);
   spec.q_min[7] = 0.1;
   const Phase direct = Phase::direct(JointState::at_rest(q0), JointState::at_rest(q1), 4.0);
   const BounceResult r = solve_bounce_posture(sw.kin, set, direct, spec, bounce_options());
@@ -348,23 +348,22 @@ Solved solve_and_check(const Sweep& sw, const ClearanceSet& set, BounceSpec spec
   ClearanceSet inflated = set;
   for (int round = 0;; ++round) {
     BounceResult r = solve_bounce_posture(sw.kin, inflated, direct, spec, bounce_options());
-    Phase composite = Phase::composite(JointState::at_rest(sw.q_start),
-                                       JointState::at_rest(q_target), r.bounce(spec.t_b),
-                                       sw.duration);
+    Phase composite =
+        Phase::composite(JointState::at_rest(sw.q_start), JointState::at_rest(q_target),
+                         r.bounce(spec.t_b), sw.duration);
     const PhaseCheck at_samples =
         check_phase(composite, spec.steps, 1, sw.kin, set, -kUnbounded, kUnbounded);
     const PhaseCheck dense =
         check_phase(composite, spec.steps, 10, sw.kin, set, -kUnbounded, kUnbounded);
     if (verbose)
-      std::cout << "[bounce] round " << round << ": " << to_string(r.status)
-                << ", constraints " << r.constraints_before << " → " << r.constraints_after
-                << " screened → " << r.constraints_working << " in the working set, "
-                << r.solves << " IPOPT runs, " << r.record.iterations << " iterations, "
-                << r.record.solve_ms << " ms in IPOPT, " << r.total_ms << " ms in all; "
+      std::cout << "[bounce] round " << round << ": " << to_string(r.status) << ", constraints "
+                << r.constraints_before << " → " << r.constraints_after << " screened → "
+                << r.constraints_working << " in the working set, " << r.solves << " IPOPT runs, "
+                << r.record.iterations << " iterations, " << r.record.solve_ms << " ms in IPOPT, "
+                << r.total_ms << " ms in all; "
                 << "cost " << r.record.objective << "; min clearance at the samples "
-                << at_samples.min_clearance * 1e3 << " mm (" << at_samples.min_pair
-                << "), dense " << dense.min_clearance * 1e3 << " mm (" << dense.min_pair
-                << ")\n";
+                << at_samples.min_clearance * 1e3 << " mm (" << at_samples.min_pair << "), dense "
+                << dense.min_clearance * 1e3 << " mm (" << dense.min_pair << ")\n";
     if (!r || dense.ok || round == 2) return {r, at_samples, dense, round, composite};
     constexpr int kFactor = 4;
     const std::string failing = dense.min_pair.substr(dense.min_pair.find(" / ") + 3);
@@ -452,8 +451,8 @@ TEST(BounceAros, HandMasksHoldPerMovementType) {
     const Phase direct = Phase::direct(JointState::at_rest(pick_sweep.q_start),
                                        JointState::at_rest(q_target), pick_sweep.duration);
     ASSERT_TRUE(direct_movement_collides(pick_sweep.kin, faded, direct, pick_sweep.steps, 1));
-    const PhaseCheck ends = check_phase(direct, 1, 1, pick_sweep.kin, faded, -kUnbounded,
-                                        kUnbounded);
+    const PhaseCheck ends =
+        check_phase(direct, 1, 1, pick_sweep.kin, faded, -kUnbounded, kUnbounded);
     ASSERT_TRUE(ends.ok) << ends.reason;
     const BounceSpec spec = pick_sweep.spec(MovementType::kPick);
     const Solved s = solve_and_check(pick_sweep, faded, spec, q_target, true);
@@ -471,8 +470,8 @@ TEST(BounceAros, NoCollisionMeansNoBounce) {
   const ClearanceSet set = sw.clearances();
   EXPECT_FALSE(direct_movement_collides(sw.kin, set, sw.direct(), sw.steps, 10));
   // Solved anyway, the working set is empty and θ_b = θ₀ at zero cost, without IPOPT.
-  const BounceResult r = solve_bounce_posture(sw.kin, set, sw.direct(), sw.spec(),
-                                              bounce_options());
+  const BounceResult r =
+      solve_bounce_posture(sw.kin, set, sw.direct(), sw.spec(), bounce_options());
   ASSERT_TRUE(r) << r.message;
   EXPECT_EQ(r.solves, 0);
   EXPECT_TRUE(r.theta_b == sw.q_start);
@@ -481,8 +480,8 @@ TEST(BounceAros, NoCollisionMeansNoBounce) {
 TEST(BounceAros, AnAbsurdClearanceIsReportedInfeasible) {
   const Sweep sw;
   const ClearanceSet set = sw.clearances(/*obstacle_clearance=*/1.0);
-  const BounceResult r = solve_bounce_posture(sw.kin, set, sw.direct(), sw.spec(),
-                                              bounce_options());
+  const BounceResult r =
+      solve_bounce_posture(sw.kin, set, sw.direct(), sw.spec(), bounce_options());
   EXPECT_EQ(r.status, BounceStatus::kInfeasible);
   EXPECT_NE(r.message.find("no collision-free bounce posture"), std::string::npos) << r.message;
   EXPECT_FALSE(r);

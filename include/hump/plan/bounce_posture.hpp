@@ -9,7 +9,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,9 +47,9 @@ BounceVariables bounce_variables(const RobotModel& robot, MovementType type,
 
 /// Everything of (17)–(20) but the geometry (kinematics, clearance pairs) and the direct phase.
 struct BounceSpec {
-  int steps = 0;      ///< N_steps of the timing (36); the constraints apply at t_i = iT/N
-  int substeps = 1;   ///< constraint samples per step (1: the paper's t_i; more: denser, a repair)
-  double t_b = 0.5;   ///< (14): fraction of T at which θ_b is passed, in (0, 1)
+  int steps = 0;     ///< N_steps of the timing (36); the constraints apply at t_i = iT/N
+  int substeps = 1;  ///< constraint samples per step (1: the paper's t_i; more: denser, a repair)
+  double t_b = 0.5;  ///< (14): fraction of T at which θ_b is passed, in (0, 1)
   Eigen::VectorXd lambda;  ///< λ_k ≥ 0 of (16), size dof; empty: all 1
   Eigen::VectorXd q_min;   ///< θ_m (rad), size dof
   Eigen::VectorXd q_max;   ///< θ_M (rad), size dof
@@ -84,8 +83,8 @@ BounceSpec make_bounce_spec(const RobotModel& robot, const PlannerSettings& sett
 /// Why a bounce problem cannot even be posed or solved.
 enum class BounceSetup {
   kOk,
-  kDirectOutOfLimits,  ///< the direct movement leaves the true limits where s_i = 0 (its ends)
-  kLimitsInfeasible,   ///< the folded joint-limit bounds (18) ∩ (20) are empty for some joint
+  kDirectOutOfLimits,    ///< the direct movement leaves the true limits where s_i = 0 (its ends)
+  kLimitsInfeasible,     ///< the folded joint-limit bounds (18) ∩ (20) are empty for some joint
   kClearanceInfeasible,  ///< some pair is short at some sample for every θ_b within the bounds
 };
 
@@ -205,10 +204,10 @@ class BouncePostureProblem : public NlpProblem {
 
   // Cache of the current point.
   Eigen::VectorXd y_, theta_b_;
-  std::vector<int> active_samples_;           // samples with at least one kept constraint
-  std::vector<KinematicsData> data_;          // per sample (only active ones are current)
-  Eigen::VectorXd g_;                         // kept constraints at y_
-  std::vector<Eigen::RowVectorXd> g_rows_;    // dg/dθ of each kept constraint at y_ (1 × dof)
+  std::vector<int> active_samples_;         // samples with at least one working constraint
+  std::vector<KinematicsData> data_;        // per sample (only active ones are current)
+  Eigen::VectorXd g_;                       // working constraints at y_
+  std::vector<Eigen::RowVectorXd> g_rows_;  // dg/dθ_b of each working constraint (1 × dof)
   bool jacobian_current_ = false;
 };
 
@@ -228,17 +227,17 @@ const char* to_string(BounceStatus status);
 
 struct BounceResult {
   BounceStatus status = BounceStatus::kSolverFailed;
-  std::string message;       ///< why, when not kOk
-  Eigen::VectorXd theta_b;   ///< the bounce posture (rad, size dof); θ₀ when none was found
-  Eigen::VectorXd y;         ///< the NLP's variables at the answer
+  std::string message;      ///< why, when not kOk
+  Eigen::VectorXd theta_b;  ///< the bounce posture (rad, size dof); θ₀ when none was found
+  Eigen::VectorXd y;        ///< the NLP's variables at the answer
   SolveStatus solver_status = SolveStatus::kSolverError;
-  NlpRecord record;          ///< name "bounce posture", phase "transport"; totals over solves
-  int solves = 0;              ///< IPOPT runs (one per working-set round)
-  int constraints_before = 0;  ///< clearance constraints before screening
-  int constraints_after = 0;   ///< after screening
-  int constraints_working = 0; ///< in IPOPT's last working set
-  double total_ms = 0.0;       ///< wall clock of the whole call (setup, screening, solves)
-  double min_clearance = 0.0;  ///< smallest g of every active pair at every sample at θ_b (m)
+  NlpRecord record;             ///< name "bounce posture", phase "transport"; totals over solves
+  int solves = 0;               ///< IPOPT runs (one per working-set round)
+  int constraints_before = 0;   ///< clearance constraints before screening
+  int constraints_after = 0;    ///< after screening
+  int constraints_working = 0;  ///< in IPOPT's last working set
+  double total_ms = 0.0;        ///< wall clock of the whole call (setup, screening, solves)
+  double min_clearance = 0.0;   ///< smallest g of every active pair at every sample at θ_b (m)
   std::string min_clearance_pair;
   double min_clearance_tau = 0.0;
   std::vector<std::string> derivative_errors;  ///< from SolverOptions::derivative_test

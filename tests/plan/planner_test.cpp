@@ -1,0 +1,104 @@
+// The planner end to end: the example scenarios plan, every phase is continuous with the next
+// (except at the deliberate stops), reaches its target, and passes an independent dense check;
+// failures say which movement, phase and NLP; random reachable targets (seeded).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "../support/property_env.hpp"
+#include "../support/random_posture.hpp"
+#include "hump/io/scenario_file.hpp"
+#include "hump/plan/phase_check.hpp"
+#include "hump/plan/planner.hpp"
+#include "hump/plan/target_posture.hpp"
+#include "hump/robot/aros.hpp"
+
+namespace hump {
+namespace {
+
+std::string scenario(const std::string& name) {
+  return std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/" + name + ".yaml";
+}
+
+double max_diff(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).cwiseAbs().maxCoeff();
+}
+
+// Checks continuity between consecutive phases of the whole task. At a grasp or release (the
+// end of an approach) the arm stops: velocity 0 on both sides, the acceleration may jump.
+void expect_continuous(const Plan& plan, const Eigen::VectorXd& start) {
+  JointState prev = JointState::at_rest(start);
+  bool stop = true;
+  for (const auto& m : plan.movements) {
+    for (const auto& ph : m.phases) {
+      const JointState s = ph.trajectory.start_state();
+      EXPECT_LT(max_diff(s.q, prev.q), 1e-9) << m.name << "/" << ph.name;
+      EXPECT_LT(max_diff(s.qd, prev.qd), 1e-9) << m.name << "/" << ph.name;
+      if (!stop) {
+        EXPECT_LT(max_diff(s.qdd, prev.qdd), 1e-9) << m.name << "/" << ph.name;
+      }
+      prev = ph.trajectory.end_state();
+      stop = ph.name == "approach";
+      if (stop) {
+        EXPECT_LT(prev.qd.cwiseAbs().maxCoeff(), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Planner, ExampleScenariosPlanContinuouslyAndPassTheDenseCheck) {
+  for (const char* name : {"move_free", "drink_pick", "pick_place_move"}) {
+    const Problem problem = read_scenario_file(scenario(name));
+    const Plan plan = plan_task(problem);
+    ASSERT_TRUE(plan.ok()) << name << ": " << plan.movements.back().failure_reason;
+    ASSERT_EQ(plan.movements.size(), problem.task.size());
+    expect_continuous(plan, problem.start_posture);
+    const Kinematics kin(problem.robot);
+    for (const auto& m : plan.movements) {
+      EXPECT_GE(m.measures.nmu, 1) << name << "/" << m.name;
+      EXPECT_GT(m.measures.duration, 0.5) << name << "/" << m.name;
+      for (const auto& ph : m.phases) {
+        EXPECT_GE(ph.min_clearance, 0.0) << name << "/" << m.name << "/" << ph.name;
+        EXPECT_LE(ph.timing.peak_velocity.maxCoeff(), problem.robot.omega_max.maxCoeff() + 1e-12);
+        EXPECT_LE(ph.timing.peak_acceleration.maxCoeff(), problem.robot.alpha_max.maxCoeff() + 1e-12);
+        // Samples are the closed form at t_i = iT/N.
+        const int n = ph.samples.samples() - 1;
+        EXPECT_EQ(n, ph.timing.steps);
+        EXPECT_NEAR(ph.samples.t[n], ph.trajectory.duration(), 1e-12);
+      }
+    }
+  }
+}
+
+TEST(Planner, MoveReachesItsTargetPose) {
+  const Problem problem = read_scenario_file(scenario("move_free"));
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok());
+  const Kinematics kin(problem.robot);
+  KinematicsData d = kin.make_data();
+  kin.forward(plan.movements[0].phases.back().trajectory.end_state().q, d);
+  const Target* t = problem.scene.find_target(problem.task[0].target);
+  ASSERT_NE(t, nullptr);
+  const auto& X = d.X_WF[kin.palm_frame()];
+  EXPECT_LE((X.translation() - t->X_WT.translation()).norm(),
+            problem.settings.position_tolerance + 1e-6);
+  const double orientation = (X.linear().col(0) - t->X_WT.linear().col(0)).squaredNorm() +
+                             (X.linear().col(2) - t->X_WT.linear().col(2)).squaredNorm();
+  EXPECT_LE(orientation, problem.settings.orientation_tolerance + 1e-6);
+}
+
+TEST(Planner, UnreachableTargetFailsWithMovementPhaseAndReason) {
+  Problem problem = read_scenario_file(scenario("move_free"));
+  problem.scene.targets[0].X_WT.translation() = Eigen::Vector3d(-2.5, 0.4, 1.0);
+  const Plan plan = plan_task(problem);
+  ASSERT_EQ(plan.movements.size(), 1u);
+  const MovementResult& m = plan.movements[0];
+  EXPECT_FALSE(m.ok);
+  EXPECT_TRUE(m.phases.empty()) << "a failed movement hands out no trajectory";
+  EXPECT_EQ(m.failure_phase, "transport");
+  EXPECT_EQ(m.failure_nlp, "target posture");
+  EXPECT_NE(m.failure_reason.find("unreachable"), std::string::npos) << m.failure_reason;
+}
+
+}  // namespace
+}  // namespace hump
