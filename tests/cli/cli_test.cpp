@@ -113,6 +113,38 @@ TEST(CliRobot, PrintsKeyPointsAndSpheres) {
   EXPECT_NE(none.out.find("right"), std::string::npos) << none.out;
 }
 
+TEST(CliPlan, PlansAScenarioAndWritesTheResult) {
+  const auto dir = fresh_dir("plan");
+  const std::string out = (dir / "result.json").string();
+  const CliRun r = run_cli("plan " + std::string(HUMP_SOURCE_DIR) +
+                           "/examples/scenarios/move_free.yaml -o " + out + " --csv " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream in(out);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["schema"], "hump.result/1");
+  EXPECT_EQ(j["movements"][0]["status"], "ok");
+  EXPECT_TRUE(std::filesystem::exists(dir / "reach_palm.csv"));
+}
+
+TEST(CliPlan, UnreachableTargetExitsWithThreeAndSaysWhere) {
+  const auto dir = fresh_dir("plan_unreachable");
+  std::filesystem::create_directories(dir);
+  const auto scenario = dir / "far.yaml";
+  std::ofstream(scenario) << "robot: {file: " << HUMP_SOURCE_DIR << "/robots/aros.yaml, arm: right}\n"
+                          << "targets:\n  - {name: far, position: [-2.5, 0.4, 1.0], quaternion: [1, 0, 0, 0]}\n"
+                          << "task:\n  - {name: reach, type: move, target: far}\n";
+  const CliRun r = run_cli("plan " + scenario.string() + " -o " + (dir / "r.json").string());
+  EXPECT_EQ(r.exit_code, 3) << r.out;
+  EXPECT_NE(r.out.find("reach"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("transport"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unreachable"), std::string::npos) << r.out;
+  // A malformed scenario is invalid input and leaves no result behind.
+  std::ofstream(dir / "bad.yaml") << "task: [\n";
+  const CliRun bad = run_cli("plan " + (dir / "bad.yaml").string() + " -o " + (dir / "bad.json").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.json"));
+}
+
 TEST(Cli, UnknownSubcommandAndOptionsAreInvalidInput) {
   EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
   EXPECT_EQ(run_cli("demo --no-such-option").exit_code, 2);

@@ -455,7 +455,6 @@ TEST(SolveTargetPosture, TargetInsideAnObstacleIsACollision) {
   EXPECT_EQ(r.status, TargetPostureStatus::kCollision) << r.message;
   EXPECT_FALSE(r.posture.has_value());
   EXPECT_NE(r.message.find("block"), std::string::npos) << r.message;
-  std::printf("%s\n", r.message.c_str());
 }
 
 // An obstacle far from the start posture but where the arm would end up without it: the
