@@ -356,9 +356,12 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   // The full problem: every pair. It judges the answer; the solves use a subset of its pairs.
   TargetPostureProblem full(robot, request.start, request.hand, request.X_WP, request.clearances,
                             settings);
+  if (request.initial_arm && request.initial_arm->size() != robot.arm_dof())
+    throw std::invalid_argument("solve_target_posture: initial_arm has " +
+                                std::to_string(request.initial_arm->size()) +
+                                " values, expected " + std::to_string(robot.arm_dof()));
   const Eigen::VectorXd initial = full.clamp_to_bounds(
       request.initial_arm ? *request.initial_arm : request.start.head(robot.arm_dof()).eval());
-  full.set_initial_arm(initial);
 
   TargetPostureResult result;
   result.record.name = full.name();
@@ -412,7 +415,6 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   };
   add_near_pairs(initial);
 
-  bool pose_ok = false;
   for (int round = 0; round < kMaxRounds; ++round) {
     ClearanceSet subset(all.spheres(), all.obstacles());
     for (int k = 0; k < all.size(); ++k)
@@ -437,8 +439,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     // Never trust the solver's word alone: re-check pose, limits and every pair at its x.
     const Eigen::VectorXd x = full.clamp_to_bounds(solve.x);
     result.check = full.check(x);
-    pose_ok = pose_holds(result.check, settings);
-    if (!succeeded(solve.status) || !pose_ok) break;
+    if (!succeeded(solve.status) || !pose_holds(result.check, settings)) break;
     if (clearances_hold(result.check)) {
       result.posture = full.posture(x);
       return finish(TargetPostureStatus::kOk, {});

@@ -313,6 +313,12 @@ TEST(TargetPostureProblem, RejectsMalformedInput) {
   EXPECT_THROW(TargetPostureProblem(robot, robot.home, robot.home.tail(4), X, none, wrong_size),
                std::invalid_argument);
   EXPECT_THROW(solve_target_posture({}, settings), std::invalid_argument);
+  TargetPostureRequest short_guess;
+  short_guess.robot = &robot;
+  short_guess.start = robot.home;
+  short_guess.hand = robot.home.tail(4);
+  short_guess.initial_arm = Eigen::VectorXd::Zero(3);
+  EXPECT_THROW(solve_target_posture(short_guess, settings), std::invalid_argument);
 }
 
 // ---- Solves ---------------------------------------------------------------------------------
@@ -438,7 +444,7 @@ TEST(SolveTargetPosture, TargetWithinReachButOutsideTheJointRangeIsUnreachable) 
   request.X_WP.linear().col(1) = Eigen::Vector3d::UnitX();
   const TargetPostureResult r = solve_target_posture(request, settings);
   print_measure("pointing back at the shoulder", r);
-  EXPECT_NE(r.status, TargetPostureStatus::kOk);
+  EXPECT_EQ(r.status, TargetPostureStatus::kUnreachable) << r.message;
   EXPECT_FALSE(r.posture.has_value());
   EXPECT_FALSE(r.message.empty());
 }
