@@ -372,15 +372,16 @@ void BouncePostureProblem::screen() {
           pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
       direct_g_(j, k) = g;
       const double D = displacement_(j, p.sphere);
-      if (g + D < 0.0 && setup_ == BounceSetup::kOk) {
+      const double required = spec_.constraint_floor;
+      if (g + D < required && setup_ == BounceSetup::kOk) {
         setup_ = BounceSetup::kClearanceInfeasible;
         why << "no collision-free bounce posture: " << clearances_.pair_name(k)
             << " is short at τ = " << tau_[j] << " for every bounce posture within the bounds ("
             << "clearance " << g << " m on the direct movement, which the bounce can change by "
-            << "at most " << D << " m)";
+            << "at most " << D << " m; required " << required << " m)";
         setup_message_ = why.str();
       }
-      if (g - D <= spec_.screening_margin) screened_.push_back({j, k});
+      if (g - D <= required + spec_.screening_margin) screened_.push_back({j, k});
     }
   }
 }
@@ -580,10 +581,10 @@ const char* to_string(BounceStatus status) {
 
 namespace {
 
-// Every active pair at every sample of `problem` at θ_b, and the joint limits: the smallest
-// clearance and where; false with a reason when something is short.
+// Every active pair at every interior sample of `problem` at θ_b against `required`, and the joint
+// limits at every sample: the smallest clearance and where; false with a reason if short.
 bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const ClearanceSet& set,
-             const Eigen::VectorXd& theta_b, BounceResult& out) {
+             const Eigen::VectorXd& theta_b, double required, BounceResult& out) {
   KinematicsData data = kin.make_data();
   out.min_clearance = kInf;
   std::ostringstream why;
@@ -607,9 +608,10 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
       }
     }
   }
-  if (out.min_clearance < 0.0 && why.tellp() == 0)
-    why << "clearance " << out.min_clearance_pair << " short by " << -out.min_clearance
-        << " m at τ = " << out.min_clearance_tau << " at the solver's bounce posture";
+  if (out.min_clearance < required && why.tellp() == 0)
+    why << "clearance " << out.min_clearance_pair << " is " << out.min_clearance
+        << " m at τ = " << out.min_clearance_tau << " at the solver's bounce posture, below the "
+        << required << " m required";
   if (why.tellp() == 0) return true;
   out.message = why.str();
   return false;
@@ -633,7 +635,8 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   out.record.name = "bounce posture";
   out.record.phase = "transport";
   BounceSpec current = spec;
-  current.constraint_floor = std::max(spec.constraint_floor, options.constraint_tolerance);
+  const double required = spec.constraint_floor;  // what the answer must honour
+  current.constraint_floor = required + options.constraint_tolerance;
   BouncePostureProblem problem(kin, clearances, direct, current);
   out.constraints_before = problem.candidate_constraints();
   out.constraints_after = static_cast<int>(problem.screened().size());
@@ -665,12 +668,13 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
         working.push_back(static_cast<int>(r));
       }
   };
-  bool settled = g.size() == 0 || g.minCoeff() >= 0.0;
+  const double band = current.constraint_floor + spec.working_band;
+  bool settled = g.size() == 0 || g.minCoeff() >= required;
   if (!settled) {
-    add_within(spec.working_band);
+    add_within(band);
     y = problem.start();
     g = problem.screened_clearances(y);
-    add_within(spec.working_band);
+    add_within(band);
   }
   out.solver_status = SolveStatus::kSolved;  // until IPOPT says otherwise
   for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
@@ -703,8 +707,8 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
     g = problem.screened_clearances(y);
     settled = true;
     for (Eigen::Index k = 0; k < g.size(); ++k)
-      if (!in_set[static_cast<size_t>(k)] && g[k] < 0.0) settled = false;
-    if (!settled) add_within(spec.working_band);
+      if (!in_set[static_cast<size_t>(k)] && g[k] < required) settled = false;
+    if (!settled) add_within(band);
   }
   out.record.status = out.solver_status;
   out.record.constraints = static_cast<int>(working.size());
@@ -718,7 +722,7 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   out.theta_b = problem.bounce_posture(y);
   problem.new_point(y);
   out.record.objective = problem.objective();
-  if (!recheck(problem, kin, clearances, out.theta_b, out))
+  if (!recheck(problem, kin, clearances, out.theta_b, required, out))
     return finish(out, BounceStatus::kRecheckFailed);
   return finish(out, BounceStatus::kOk);
 }

@@ -195,6 +195,8 @@ TEST(BouncePostureProblem, DerivativesMatchCentralDifferences) {
       }
     }
   }
+  std::cout << "[bounce] derivatives: " << checked << " entries checked, " << kinks
+            << " straddling a kink\n";
   EXPECT_GT(checked, 500000);
   EXPECT_LT(kinks, checked / 1000) << kinks << " kinks of " << checked;
 }
@@ -332,8 +334,7 @@ TEST(BouncePostureProblem, ReportsAFixedJointOutsideItsFoldedRange) {
 
 // Solves, and while the dense check finds a collision between samples, repairs: four times
 // the constraint samples (the dip between samples shrinks with the square of their spacing)
-// and the failing obstacle's clearance raised by 2 mm plus the dip expected at the new
-// spacing. The checks always use the original set.
+// and a margin (constraint_floor) of 2 mm plus the dip expected at the new spacing.
 struct Solved {
   BounceResult result;
   PhaseCheck samples, dense;
@@ -345,9 +346,8 @@ Solved solve_and_check(const Sweep& sw, const ClearanceSet& set, BounceSpec spec
                        const Eigen::VectorXd& q_target, bool verbose) {
   const Phase direct =
       Phase::direct(JointState::at_rest(sw.q_start), JointState::at_rest(q_target), sw.duration);
-  ClearanceSet inflated = set;
   for (int round = 0;; ++round) {
-    BounceResult r = solve_bounce_posture(sw.kin, inflated, direct, spec, bounce_options());
+    BounceResult r = solve_bounce_posture(sw.kin, set, direct, spec, bounce_options());
     Phase composite =
         Phase::composite(JointState::at_rest(sw.q_start), JointState::at_rest(q_target),
                          r.bounce(spec.t_b), sw.duration);
@@ -364,16 +364,12 @@ Solved solve_and_check(const Sweep& sw, const ClearanceSet& set, BounceSpec spec
                 << "cost " << r.record.objective << "; min clearance at the samples "
                 << at_samples.min_clearance * 1e3 << " mm (" << at_samples.min_pair << "), dense "
                 << dense.min_clearance * 1e3 << " mm (" << dense.min_pair << ")\n";
+    if (r) {
+      EXPECT_GE(r.min_clearance, spec.constraint_floor);  // the margin is honoured
+    }
     if (!r || dense.ok || round == 2) return {r, at_samples, dense, round, composite};
     constexpr int kFactor = 4;
-    const std::string failing = dense.min_pair.substr(dense.min_pair.find(" / ") + 3);
-    const double extra = 0.002 - dense.min_clearance / (kFactor * kFactor);
-    ClearanceSet next(inflated.spheres(), inflated.obstacles());
-    for (ClearancePair pair : inflated.pairs()) {
-      if (inflated.obstacles()[pair.obstacle].name == failing) pair.clearance += extra;
-      next.add_pair(pair);
-    }
-    inflated = next;
+    spec.constraint_floor += 0.002 - dense.min_clearance / (kFactor * kFactor);
     spec.substeps *= kFactor;
   }
 }

@@ -63,9 +63,11 @@ struct BounceSpec {
   /// Screening: a pair stays a constraint at a sample unless its clearance there provably
   /// exceeds this (m) for every θ_b within the bounds.
   double screening_margin = 1e-6;
-  /// The NLP asks g ≥ constraint_floor (m), so that a solver's allowed constraint violation
-  /// (SolverOptions::constraint_tolerance) still leaves g ≥ 0; solve_bounce_posture raises it
-  /// to that tolerance.
+  /// Extra clearance (m) demanded of every pair beyond its own: the NLP asks
+  /// g ≥ constraint_floor (a repair margin for what happens between samples). Screening and
+  /// the infeasibility certificate use it too. solve_bounce_posture hands IPOPT
+  /// constraint_floor + SolverOptions::constraint_tolerance, so that IPOPT's allowed violation
+  /// still leaves g ≥ constraint_floor, and re-checks exactly that.
   double constraint_floor = 0.0;
   /// Working set of solve_bounce_posture (m): IPOPT first sees only the screened pairs within
   /// this clearance at the start; after each solve every screened pair is evaluated, and if
@@ -85,7 +87,7 @@ enum class BounceSetup {
   kOk,
   kDirectOutOfLimits,    ///< the direct movement leaves the true limits where s_i = 0 (its ends)
   kLimitsInfeasible,     ///< the folded joint-limit bounds (18) ∩ (20) are empty for some joint
-  kClearanceInfeasible,  ///< some pair is short at some sample for every θ_b within the bounds
+  kClearanceInfeasible,  ///< some pair is short (g < floor) at a sample for every θ_b in bounds
 };
 
 /// One kept clearance constraint: pair `pair` of the ClearanceSet at constraint sample `sample`.
@@ -213,7 +215,7 @@ class BouncePostureProblem : public NlpProblem {
 
 /// Outcome of solve_bounce_posture.
 enum class BounceStatus {
-  kOk,                 ///< θ_b found; every pair clear at every constraint sample
+  kOk,                 ///< θ_b found; every pair has g ≥ floor at every constraint sample
   kDirectOutOfLimits,  ///< see BounceSetup
   kLimitsInfeasible,   ///< no θ_b keeps the composite within the joint limits
   kInfeasible,         ///< no collision-free bounce posture (proved by the bounds, or IPOPT)
@@ -237,7 +239,7 @@ struct BounceResult {
   int constraints_after = 0;    ///< after screening
   int constraints_working = 0;  ///< in IPOPT's last working set
   double total_ms = 0.0;        ///< wall clock of the whole call (setup, screening, solves)
-  double min_clearance = 0.0;   ///< smallest g of every active pair at every sample at θ_b (m)
+  double min_clearance = 0.0;   ///< smallest g of the active pairs at the interior samples (m)
   std::string min_clearance_pair;
   double min_clearance_tau = 0.0;
   std::vector<std::string> derivative_errors;  ///< from SolverOptions::derivative_test
