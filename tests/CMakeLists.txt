@@ -32,3 +32,4 @@ hump_add_slow_run(NAME slow_sphere_cover TARGET robot_collision_test CASES 5000 
 hump_add_slow_run(NAME slow_trajectory_properties TARGET trajectory_property_test CASES 200000 SEED 3)
 hump_add_slow_run(NAME slow_metrics_properties TARGET metrics_property_test CASES 5000 SEED 4)
 hump_add_slow_run(NAME slow_planner_properties TARGET plan_planner_property_test CASES 1000 SEED 5)
+hump_add_slow_run(NAME slow_bounce_screening TARGET plan_bounce_posture_property_test CASES 600 SEED 6)

@@ -85,8 +85,19 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
   req.X_WP = X_WP;
   req.clearances = std::move(cs);
   req.phase = phase;
-  const TargetPostureResult r = solve_target_posture(req, c.settings);
+  TargetPostureResult r = solve_target_posture(req, c.settings);
   m.nlps.push_back(r.record);
+  // IPOPT is local: a solve from the start posture may end infeasible although the pose is
+  // reachable. Retry from fixed, deterministic other starts before giving up.
+  const int n = c.robot.arm_dof();
+  const Eigen::VectorXd mid = 0.5 * (c.robot.q_min + c.robot.q_max);
+  for (const Eigen::VectorXd& alt : {Eigen::VectorXd(c.robot.home.head(n)), Eigen::VectorXd(mid.head(n))}) {
+    if (r.ok() || r.status == TargetPostureStatus::kCollision) break;
+    if (r.solve.iterations == 0 && r.status == TargetPostureStatus::kUnreachable) break;  // by reach
+    req.initial_arm = alt;
+    r = solve_target_posture(req, c.settings);
+    m.nlps.push_back(r.record);
+  }
   if (!r.ok()) {
     fail = {phase, "target posture",
             std::string("target ") + to_string(r.status) + (r.message.empty() ? "" : ": " + r.message)};
@@ -157,12 +168,14 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
       out.phase = composite;
       return out;
     }
-    // Repair: constraints between the samples and a margin for what was missed, on the
-    // direct movement of the new duration.
+    // Repair: constraints between the samples (the dip between samples shrinks with the
+    // square of their spacing, so ×4) and a small margin, from the previous answer, on the
+    // direct movement of the new duration. Larger margins sent IPOPT to far, worse postures.
     direct = direct_of(t2->final_duration);
     spec.steps = t2->steps;
-    spec.substeps = std::min(16, spec.substeps * 2);
-    spec.constraint_floor += std::max(0.0, -out.check.min_clearance) + 0.002;
+    spec.substeps = std::min(16, spec.substeps * 4);
+    spec.constraint_floor += 0.002 + std::max(0.0, -out.check.min_clearance) / 16.0;
+    spec.start_posture = b.theta_b;
   }
   fail = {"transport", "bounce posture", "dense check still fails after repair: " + out.check.reason};
   return std::nullopt;
