@@ -17,42 +17,6 @@ namespace {
 // Insertion order is the key order of the document: fixed, and readable top-down.
 using Json = nlohmann::ordered_json;
 
-// Stable names of the format (docs/result-format.md); kept here rather than borrowed from
-// the library's to_string()s so that renaming an enumerator cannot change the schema silently.
-const char* movement_type_name(MovementType type) {
-  switch (type) {
-    case MovementType::kMove:
-      return "move";
-    case MovementType::kPick:
-      return "pick";
-    case MovementType::kPlace:
-      return "place";
-  }
-  return "unknown";
-}
-
-const char* solve_status_name(SolveStatus status) {
-  switch (status) {
-    case SolveStatus::kSolved:
-      return "solved";
-    case SolveStatus::kSolvedAcceptable:
-      return "solved_acceptable";
-    case SolveStatus::kInfeasible:
-      return "infeasible";
-    case SolveStatus::kMaxIterations:
-      return "max_iterations";
-    case SolveStatus::kMaxTime:
-      return "max_time";
-    case SolveStatus::kNumericalError:
-      return "numerical_error";
-    case SolveStatus::kProblemError:
-      return "problem_error";
-    case SolveStatus::kSolverError:
-      return "solver_error";
-  }
-  return "unknown";
-}
-
 Json vector_json(const Eigen::VectorXd& v) {
   Json out = Json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(v[i]);
@@ -93,7 +57,7 @@ Json nlp_json(const NlpRecord& r, const ResultOptions& options) {
   Json out = Json::object();
   out["name"] = r.name;
   out["phase"] = r.phase;
-  out["status"] = solve_status_name(r.status);
+  out["status"] = std::string(to_string(r.status));
   out["variables"] = r.variables;
   out["constraints"] = r.constraints;
   out["iterations"] = r.iterations;
@@ -154,7 +118,7 @@ Json phase_json(const PhaseResult& p) {
 Json movement_json(const MovementResult& m, const ResultOptions& options) {
   Json out = Json::object();
   out["name"] = m.name;
-  out["type"] = movement_type_name(m.type);
+  out["type"] = to_string(m.type);
   out["status"] = m.ok ? "ok" : "failed";
   if (m.ok) {
     out["failure"] = nullptr;

@@ -6,26 +6,13 @@
 #include <sstream>
 #include <string>
 
+#include "../support/doc_example.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/robot_file.hpp"
 #include "hump/robot/aros.hpp"
 
 namespace hump {
 namespace {
-
-// The first ```yaml block after "## A complete short example" in a doc page.
-std::string doc_example(const std::string& page) {
-  std::ifstream in(std::string(HUMP_SOURCE_DIR) + "/docs/" + page);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  const std::size_t section = s.find("## A complete short example");
-  const std::size_t begin = s.find("```yaml\n", section);
-  const std::size_t end = s.find("```", begin + 8);
-  if (section == std::string::npos || begin == std::string::npos || end == std::string::npos)
-    return "";
-  return s.substr(begin + 8, end - begin - 8);
-}
 
 constexpr double kTol = 1e-12;
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -260,7 +247,7 @@ TEST(RobotFile, CapsuleBetweenOnePointIsRejected) {
 }
 
 TEST(RobotFile, DocExampleIsValid) {
-  const std::string example = doc_example("robot-file.md");
+  const std::string example = test::doc_example("robot-file.md");
   ASSERT_FALSE(example.empty());
   const RobotModel m = read_robot_string(example, "robot-file.md");
   EXPECT_EQ(m.arm_dof(), 5);

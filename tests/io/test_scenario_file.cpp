@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 
+#include "../support/doc_example.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/robot/hand.hpp"
@@ -29,17 +30,6 @@ std::string read_text(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// The first ```yaml block after "## A complete short example" in a doc page.
-std::string doc_example(const std::string& page) {
-  const std::string s = read_text(kSource + "/docs/" + page);
-  const std::size_t section = s.find("## A complete short example");
-  const std::size_t begin = s.find("```yaml\n", section);
-  const std::size_t end = s.find("```", begin + 8);
-  if (section == std::string::npos || begin == std::string::npos || end == std::string::npos)
-    return "";
-  return s.substr(begin + 8, end - begin - 8);
 }
 
 // A scenario around the ARoS right arm (paths resolved from tests/io/data/), with `extra`
@@ -226,7 +216,7 @@ TEST(ScenarioFile, PickPlaceMoveExample) {
 }
 
 TEST(ScenarioFile, DocExampleReads) {
-  const std::string text = doc_example("scenario-file.md");
+  const std::string text = test::doc_example("scenario-file.md");
   ASSERT_FALSE(text.empty());
   const Problem p = read_scenario_string(text, "example.yaml", kSource + "/docs");
   EXPECT_EQ(p.robot.name, "aros_right");

@@ -7,26 +7,13 @@
 #include <sstream>
 #include <string>
 
+#include "../support/doc_example.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/scene_file.hpp"
 #include "hump/io/yaml_reader.hpp"
 
 namespace hump {
 namespace {
-
-// The first ```yaml block after "## A complete short example" in a doc page.
-std::string doc_example(const std::string& page) {
-  std::ifstream in(std::string(HUMP_SOURCE_DIR) + "/docs/" + page);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string s = text.str();
-  const std::size_t section = s.find("## A complete short example");
-  const std::size_t begin = s.find("```yaml\n", section);
-  const std::size_t end = s.find("```", begin + 8);
-  if (section == std::string::npos || begin == std::string::npos || end == std::string::npos)
-    return "";
-  return s.substr(begin + 8, end - begin - 8);
-}
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 const std::string kExamples = std::string(HUMP_SOURCE_DIR) + "/examples/scenes/";
@@ -208,7 +195,7 @@ objects:
 }
 
 TEST(SceneFile, DocExampleIsValid) {
-  const std::string example = doc_example("scene-file.md");
+  const std::string example = test::doc_example("scene-file.md");
   ASSERT_FALSE(example.empty());
   const Scene s = read_scene_string(example, "scene-file.md");
   ASSERT_EQ(s.objects.size(), 3u);
