@@ -29,7 +29,7 @@ int run_plan(const PlanArgs& args) {
     for (const MovementResult& m : plan.movements) {
       std::cout << m.name << " (" << to_string(m.type) << "): ";
       if (m.ok) {
-        std::cout << "ok, " << m.solve_ms << " ms, duration " << m.measures.duration
+        std::cout << "ok, " << m.solve_ms << " ms, duration " << m.measures_all_phases.duration
                   << " s, NJS " << m.measures.njs << ", NMU " << m.measures.nmu << "\n";
       } else {
         std::cout << "FAILED in " << m.failure_phase << " (" << m.failure_nlp

@@ -134,11 +134,13 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
     out["start_time"] = nullptr;
     out["duration"] = nullptr;
     out["measures"] = nullptr;
+    out["measures_all_phases"] = nullptr;
   } else {
     const PhaseResult& last = m.phases.back();
     out["start_time"] = m.phases.front().start_time;
     out["duration"] = last.start_time + last.trajectory.duration() - m.phases.front().start_time;
     out["measures"] = measures_json(m.measures);
+    out["measures_all_phases"] = measures_json(m.measures_all_phases);
   }
   out["end_state"] = state_json(m.end_state);
   Json nlps = Json::array();

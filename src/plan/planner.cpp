@@ -222,14 +222,16 @@ void store_phase(const Context& c, const std::string& name, TimedPhase&& tp, dou
   m.phases.push_back(std::move(r));
 }
 
-// Measures of the palm path over all phases, resampled at 1 kHz from the closed forms.
-Measures movement_measures(const Context& c, const MovementResult& m) {
+// Measures of the palm path over the phases (all, or all but the retreat), resampled at
+// 1 kHz from the closed forms.
+Measures movement_measures(const Context& c, const MovementResult& m, bool with_retreat) {
   std::vector<double> t;
   std::vector<Eigen::Vector3d> p;
   KinematicsData d = c.kin.make_data();
   JointSample s;
   double offset = 0.0;
   for (const PhaseResult& ph : m.phases) {
+    if (!with_retreat && ph.name == "retreat") continue;
     const double T = ph.trajectory.duration();
     const int n = std::max(4, static_cast<int>(std::ceil(T * 1000.0)));
     for (int i = (t.empty() ? 0 : 1); i <= n; ++i) {
@@ -285,7 +287,8 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       m.failure_reason = fail.reason;
       m.phases.clear();  // never hand out what was not fully planned and checked
     } else {
-      m.measures = movement_measures(c, m);
+      m.measures = movement_measures(c, m, false);
+      m.measures_all_phases = movement_measures(c, m, true);
       m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
       state = m.end_state;
     }

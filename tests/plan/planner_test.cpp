@@ -70,6 +70,19 @@ TEST(Planner, ExampleScenariosPlanContinuouslyAndPassTheDenseCheck) {
   }
 }
 
+// The paper's convention: a movement's measures leave its retreat to the next movement.
+TEST(Planner, MeasuresLeaveTheRetreatToTheNextMovement) {
+  const Problem problem = read_scenario_file(scenario("pick_place_move"));
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok());
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_EQ(pick.phases.back().name, "retreat");
+  const double retreat = pick.phases.back().trajectory.duration();
+  EXPECT_NEAR(pick.measures_all_phases.duration - pick.measures.duration, retreat, 1e-9);
+  EXPECT_EQ(pick.measures.nmu, 1);  // transport + approach: one bell
+  EXPECT_GE(pick.measures_all_phases.nmu, 2);  // the retreat rises again after the grasp stop
+}
+
 TEST(Planner, MoveReachesItsTargetPose) {
   const Problem problem = read_scenario_file(scenario("move_free"));
   const Plan plan = plan_task(problem);

@@ -54,7 +54,12 @@ struct MovementResult {
   std::vector<PhaseResult> phases;
   std::vector<NlpRecord> nlps;
   double solve_ms = 0.0;   ///< wall clock of the whole movement
-  Measures measures;       ///< of the palm path over all phases (dense resampling)
+  /// Of the palm path (1 kHz resampling of the closed forms) over the movement's phases but
+  /// its retreat: the paper's convention, where a retreat is the start of the next movement's
+  /// transport ("Retreat phase"; its drink move has "NMU 0, 1 with the previous retreat").
+  Measures measures;
+  /// The same over every phase, retreat included.
+  Measures measures_all_phases;
   JointState end_state;    ///< where the next movement starts
 };
 
