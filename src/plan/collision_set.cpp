@@ -14,11 +14,9 @@ namespace {
 void cover_segment(const Eigen::Vector3d& a_P, const Eigen::Vector3d& b_P, double radius,
                    double inflation, int palm_frame, const std::string& link,
                    std::vector<CollisionSphere>& out) {
-  const double length = (b_P - a_P).norm();
-  const double max_spacing = 2.0 * radius * std::sqrt(inflation * inflation - 1.0);
-  const int n = length > 0.0 ? 1 + static_cast<int>(std::ceil(length / max_spacing - 1e-12)) : 1;
-  const double spacing = n > 1 ? length / (n - 1) : 0.0;
-  const double R = std::sqrt(radius * radius + 0.25 * spacing * spacing);
+  const SegmentCover cover = segment_cover((b_P - a_P).norm(), radius, inflation);
+  const int n = cover.count;
+  const double R = cover.sphere_radius;
   for (int i = 0; i < n; ++i) {
     const double u = n > 1 ? static_cast<double>(i) / (n - 1) : 0.5;
     const Eigen::Vector3d c = a_P + u * (b_P - a_P);
@@ -41,25 +39,11 @@ std::vector<CollisionSphere> cover_held_object(const Object& object,
     const Eigen::Vector3d half(0.0, 0.0, 0.5 * cyl->height);
     cover_segment(X_PO * (-half), X_PO * half, cyl->radius, inflation, palm_frame, link, out);
   } else if (const auto* box = std::get_if<Box>(&object.shape)) {
-    const Eigen::Vector3d h = 0.5 * box->size;
-    Eigen::Vector3i cells = Eigen::Vector3i::Ones();
-    for (int guard = 0; guard < 10000; ++guard) {
-      const Eigen::Vector3d cell = h.cwiseQuotient(cells.cast<double>());
-      if (cell.norm() <= max_radius) break;
-      int longest = 0;
-      cell.maxCoeff(&longest);
-      ++cells[longest];
+    const BoxCover cover = box_cover(Eigen::Vector3d::Zero(), 0.5 * box->size, max_radius);
+    for (const Eigen::Vector3d& c_O : cover.centers) {
+      const Eigen::Vector3d c = X_PO * c_O;
+      out.push_back({link, {palm_frame, c}, {palm_frame, c}, 0.0, cover.sphere_radius});
     }
-    const Eigen::Vector3d cell = h.cwiseQuotient(cells.cast<double>());
-    for (int i = 0; i < cells.x(); ++i)
-      for (int j = 0; j < cells.y(); ++j)
-        for (int k = 0; k < cells.z(); ++k) {
-          const Eigen::Vector3d c_O =
-              -h + Eigen::Vector3d((2 * i + 1) * cell.x(), (2 * j + 1) * cell.y(),
-                                   (2 * k + 1) * cell.z());
-          const Eigen::Vector3d c = X_PO * c_O;
-          out.push_back({link, {palm_frame, c}, {palm_frame, c}, 0.0, cell.norm()});
-        }
   } else {
     const double r = std::get<Sphere>(object.shape).radius;
     const Eigen::Vector3d c = X_PO.translation();

@@ -11,14 +11,37 @@ Eigen::Vector3d world_point(const KinematicsData& data, const FramePoint& p) {
   return data.X_WF[p.frame] * p.offset_F;
 }
 
-// Number of spheres for a capsule so that R = sqrt(r² + (s/2)²) stays within inflation·r.
-int capsule_sphere_count(double length, double radius, double inflation) {
-  if (length <= 0.0) return 1;
+}  // namespace
+
+SegmentCover segment_cover(double length, double radius, double inflation) {
+  if (length <= 0.0) return {1, radius};
   const double max_spacing = 2.0 * radius * std::sqrt(inflation * inflation - 1.0);
-  return 1 + static_cast<int>(std::ceil(length / max_spacing - 1e-12));
+  const int n = 1 + static_cast<int>(std::ceil(length / max_spacing - 1e-12));
+  const double spacing = length / (n - 1);
+  return {n, std::sqrt(radius * radius + 0.25 * spacing * spacing)};
 }
 
-}  // namespace
+BoxCover box_cover(const Eigen::Vector3d& center, const Eigen::Vector3d& half_extents,
+                   double max_radius) {
+  Eigen::Vector3i cells = Eigen::Vector3i::Ones();
+  Eigen::Vector3d half = half_extents;
+  // Refine the longest cell axis until the half-diagonal fits (bounded: each round shrinks it).
+  for (int guard = 0; guard < 100000 && half.norm() > max_radius; ++guard) {
+    int longest = 0;
+    half.maxCoeff(&longest);
+    ++cells[longest];
+    half = half_extents.cwiseQuotient(cells.cast<double>());
+  }
+  BoxCover out;
+  out.sphere_radius = half.norm();
+  for (int i = 0; i < cells.x(); ++i)
+    for (int j = 0; j < cells.y(); ++j)
+      for (int k = 0; k < cells.z(); ++k)
+        out.centers.push_back(center - half_extents +
+                              Eigen::Vector3d((2 * i + 1) * half.x(), (2 * j + 1) * half.y(),
+                                              (2 * k + 1) * half.z()));
+  return out;
+}
 
 Eigen::Vector3d sphere_center(const KinematicsData& data, const CollisionSphere& s) {
   return (1.0 - s.u) * world_point(data, s.a) + s.u * world_point(data, s.b);
@@ -53,9 +76,9 @@ std::vector<CollisionSphere> make_collision_spheres(const RobotModel& model,
   for (const CapsuleLink& c : model.shapes.capsules) {
     const auto [p0, p1] = capsule_axis(kin, data, c);
     const double length = (p1 - p0).norm();
-    const int n = capsule_sphere_count(length, c.radius, model.sphere_inflation);
-    const double spacing = n > 1 ? length / (n - 1) : 0.0;
-    const double R = std::sqrt(c.radius * c.radius + 0.25 * spacing * spacing);
+    const SegmentCover cover = segment_cover(length, c.radius, model.sphere_inflation);
+    const int n = cover.count;
+    const double R = cover.sphere_radius;
     const FramePoint a{kin.key_frame(c.point_a), {0, 0, 0}};
     const FramePoint b{kin.key_frame(c.point_b), {0, 0, 0}};
     for (int i = 0; i < n; ++i) {
@@ -63,30 +86,13 @@ std::vector<CollisionSphere> make_collision_spheres(const RobotModel& model,
       out.push_back({c.name, a, b, c.start + frac * (c.end - c.start), R});
     }
   }
-  // Palm box: split each axis into cells no larger than the sphere radius allows.
+  // Palm box: a grid of cells, one sphere each.
   const PalmBox& palm = model.shapes.palm;
   if (palm.half_extents.minCoeff() > 0.0) {
-    const double rmax = model.palm_sphere_radius;
-    Eigen::Vector3i cells;
-    for (int axis = 0; axis < 3; ++axis) cells[axis] = 1;
-    // Grow the cell count along the longest cell axis until the half-diagonal fits.
-    for (int guard = 0; guard < 1000; ++guard) {
-      const Eigen::Vector3d half = palm.half_extents.cwiseQuotient(cells.cast<double>());
-      if (half.norm() <= rmax) break;
-      int longest = 0;
-      half.maxCoeff(&longest);
-      ++cells[longest];
-    }
-    const Eigen::Vector3d half = palm.half_extents.cwiseQuotient(cells.cast<double>());
+    const BoxCover cover = box_cover(palm.center_P, palm.half_extents, model.palm_sphere_radius);
     const int pf = kin.palm_frame();
-    for (int i = 0; i < cells.x(); ++i)
-      for (int j = 0; j < cells.y(); ++j)
-        for (int k = 0; k < cells.z(); ++k) {
-          const Eigen::Vector3d centre =
-              palm.center_P - palm.half_extents +
-              Eigen::Vector3d((2 * i + 1) * half.x(), (2 * j + 1) * half.y(), (2 * k + 1) * half.z());
-          out.push_back({"palm", {pf, centre}, {pf, centre}, 0.0, half.norm()});
-        }
+    for (const Eigen::Vector3d& c : cover.centers)
+      out.push_back({"palm", {pf, c}, {pf, c}, 0.0, cover.sphere_radius});
   }
   return out;
 }

@@ -29,6 +29,23 @@ struct CollisionSphere {
   double radius = 0.0;
 };
 
+/// The capsule rule: spheres on an axis of `length` m covering radius `radius`, spaced
+/// length/(count−1), each of `sphere_radius` = √(r² + (s/2)²) ≤ inflation·r.
+struct SegmentCover {
+  int count = 1;
+  double sphere_radius = 0.0;
+};
+SegmentCover segment_cover(double length, double radius, double inflation);
+
+/// The box rule: cells per axis so that a cell's half-diagonal is ≤ max_radius (refining the
+/// longest cell axis first); cell centres and that half-diagonal, in the box's frame.
+struct BoxCover {
+  std::vector<Eigen::Vector3d> centers;
+  double sphere_radius = 0.0;
+};
+BoxCover box_cover(const Eigen::Vector3d& center, const Eigen::Vector3d& half_extents,
+                   double max_radius);
+
 /// The spheres covering every link shape of the model (capsules, then palm box).
 std::vector<CollisionSphere> make_collision_spheres(const RobotModel& model,
                                                     const Kinematics& kin);
