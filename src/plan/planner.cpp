@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 
+#include "hump/metrics/measures.hpp"
 #include "hump/plan/bounce_posture.hpp"
 #include "hump/plan/hand_posture.hpp"
 #include "hump/plan/phase_check.hpp"
@@ -118,26 +119,94 @@ std::optional<TimingResult> time_phase(const Context& c, const std::string& name
   return t;
 }
 
+// Palm speed |J(q) q̇| (m/s, exact) at `samples` + 1 instants of a phase, appended.
+void append_palm_speed(const Context& c, const Phase& p, int samples, std::vector<double>& out) {
+  KinematicsData d = c.kin.make_data();
+  Eigen::Matrix3Xd J(3, c.robot.dof());
+  JointSample s;
+  for (int i = out.empty() ? 0 : 1; i <= samples; ++i) {
+    p.evaluate(p.duration() * i / samples, s);
+    c.kin.forward(s.q, d);
+    c.kin.key_point_jacobian(d, kPalm, J);
+    out.push_back((J * s.qd).norm());
+  }
+}
+
+// Hand-off timing. A transport that ends in a moving approach (ω_tar ≠ 0, α_tar = 0) has,
+// by (22), q̇ ≈ ω + ½(60Δ/T − 36ω)(1 − τ)² near its end: unless T ≥ (5/3)Δ/ω the joint
+// speed dips before the hand-off and the movement gets a second unit (NMU 2, seen on the
+// drink pick). The palm speed also depends on the Jacobian along the way, so the rule is
+// applied to what is measured: the duration is raised by 10 % steps (up to ×1.77) until
+// transport and approach together have one movement unit, and only while the rate limits
+// still hold. A movement that keeps two units (e.g. a large bounce) keeps its own timing.
+void stretch_for_handoff(const Context& c, TimingResult& t, const PhaseFactory& of,
+                         const Phase* next) {
+  if (t.steps <= 0) return;
+  auto units = [&](double T) {
+    std::vector<double> v;
+    append_palm_speed(c, of(T), 200, v);
+    if (next) append_palm_speed(c, *next, 100, v);
+    return count_movement_units(Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())));
+  };
+  if (units(t.final_duration) <= 1) return;
+  double T = t.final_duration;
+  for (int round = 0; round < 6; ++round) {
+    T *= 1.1;
+    const RatePeaks peaks = find_rate_peaks(of(T), t.steps * c.timing.checks_per_step);
+    if ((peaks.velocity.array() > c.timing.omega_max.array()).any() ||
+        (peaks.acceleration.array() > c.timing.alpha_max.array()).any())
+      return;
+    if (units(T) <= 1) {
+      t.final_duration = T;
+      t.time_step = T / t.steps;
+      t.peak_velocity = peaks.velocity;
+      t.peak_acceleration = peaks.acceleration;
+      return;
+    }
+  }
+}
+
+// Dense check of of(t.final_duration); when it passes, the hand-off stretch is tried and kept
+// if the stretched phase passes too (stretching a phase that collides would be wasted work).
+bool check_with_handoff(const Context& c, const PhaseFactory& of, const ClearanceSet& cs,
+                        const Phase* next, TimedPhase& out) {
+  const int factor = std::max(10, c.settings.dense_check_factor);
+  Phase p = of(out.timing.final_duration);
+  out.check = check_phase(p, out.timing.steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
+  if (!out.check.ok) return false;
+  TimingResult stretched = out.timing;
+  stretch_for_handoff(c, stretched, of, next);
+  if (stretched.final_duration != out.timing.final_duration) {
+    Phase q = of(stretched.final_duration);
+    PhaseCheck check = check_phase(q, stretched.steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
+    if (check.ok) {
+      out.timing = stretched;
+      out.check = check;
+      p = q;
+    }
+  }
+  out.phase = p;
+  return true;
+}
+
 // The transport: direct movement, and when it collides a bounce posture (Algorithm 1, 17–19),
 // then the dense check; a dense-check failure is repaired by denser constraints and a margin.
 std::optional<TimedPhase> plan_transport(const Context& c, const JointState& start,
                                          const JointState& end, MovementType type,
-                                         const ClearanceSet& cs, bool avoid, MovementResult& m,
-                                         Failure& fail) {
+                                         const ClearanceSet& cs, bool avoid, const Phase* next,
+                                         MovementResult& m, Failure& fail) {
   const PhaseFactory direct_of = [&](double T) { return Phase::direct(start, end, T); };
-  const auto timing = time_phase(c, "transport", direct_of, fail);
+  auto timing = time_phase(c, "transport", direct_of, fail);
   if (!timing) return std::nullopt;
   TimedPhase out;
-  out.timing = *timing;
-  if (timing->status == TimingStatus::kZeroMovement) return out;  // nothing to move
-  const int steps = timing->steps;
-  const int factor = std::max(10, c.settings.dense_check_factor);
-  Phase direct = direct_of(timing->final_duration);
-  out.check = check_phase(direct, steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
-  if (out.check.ok) {
-    out.phase = direct;
-    return out;
+  if (timing->status == TimingStatus::kZeroMovement) {
+    out.timing = *timing;
+    return out;  // nothing to move
   }
+  out.timing = *timing;
+  const int steps = timing->steps;
+  if (check_with_handoff(c, direct_of, cs, next, out)) return out;
+  Phase direct = direct_of(timing->final_duration);
   if (!avoid) {
     fail = {"transport", "", "direct movement fails the check and obstacle avoidance is off: " +
                                  out.check.reason};
@@ -158,16 +227,11 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
     const PhaseFactory composite_of = [&](double T) {
       return Phase::composite(start, end, bounce, T);
     };
-    const auto t2 = time_phase(c, "transport", composite_of, fail);
+    auto t2 = time_phase(c, "transport", composite_of, fail);
     if (!t2) return std::nullopt;
-    Phase composite = composite_of(t2->final_duration);
-    out.check = check_phase(composite, t2->steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
     out.timing = *t2;
     out.bounce_used = true;
-    if (out.check.ok) {
-      out.phase = composite;
-      return out;
-    }
+    if (check_with_handoff(c, composite_of, cs, next, out)) return out;
     // Repair: constraints between the samples (the dip between samples shrinks with the
     // square of their spacing, so ×4) and a small margin, from the previous answer, on the
     // direct movement of the new duration. Larger margins sent IPOPT to far, worse postures.
@@ -366,7 +430,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       q_tar = *q;
     }
     auto tran = plan_transport(c, state, JointState::at_rest(q_tar), spec.type, cs,
-                               spec.avoid_obstacles, m, fail);
+                               spec.avoid_obstacles, nullptr, m, fail);
     if (!tran) return finish(false);
     store_phase(c, "transport", std::move(*tran), clock, m);
     return finish(true);
@@ -445,7 +509,9 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     if (!app) return finish(false);
     tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(*q_tran);
   }
-  auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, m, fail);
+  const Phase* next = app && app->phase ? &*app->phase : nullptr;
+  auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, next, m,
+                             fail);
   if (!tran) return finish(false);
   std::optional<TimedPhase> ret;
   if (spec.retreat) {

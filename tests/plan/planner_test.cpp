@@ -83,6 +83,31 @@ TEST(Planner, MeasuresLeaveTheRetreatToTheNextMovement) {
   EXPECT_GE(pick.measures_all_phases.nmu, 2);  // the retreat rises again after the grasp stop
 }
 
+// Issue 3: pick, place and move in an obstacle-free scene each have one movement unit, and
+// the task is continuous. (The pick has no retreat: docs/planner.md, "Hand-offs".)
+TEST(Planner, ObstacleFreePickPlaceMoveHaveOneMovementUnitEach) {
+  const Problem problem = read_scenario_file(std::string(HUMP_SOURCE_DIR) +
+                                             "/tests/data/scenarios/pick_place_move_free.yaml");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << plan.movements.back().failure_reason;
+  ASSERT_EQ(plan.movements.size(), 3u);
+  expect_continuous(plan, problem.start_posture);
+  for (const auto& m : plan.movements) EXPECT_EQ(m.measures.nmu, 1) << m.name;
+  EXPECT_EQ(plan.movements[1].phases.size(), 3u) << "place: transport, approach, retreat";
+}
+
+// Regression: the drink pick's transport slowed before its moving hand-off to the approach
+// (speed 0.0572 → 0.0554 → 0.0648 m/s, a second unit); the hand-off timing removes the dip.
+TEST(Planner, TransportIntoAnApproachKeepsOneMovementUnit) {
+  const Problem problem = read_scenario_file(scenario("drink_pick"));
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok());
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_GE(pick.phases.size(), 2u);
+  EXPECT_EQ(pick.phases[1].name, "approach");
+  EXPECT_EQ(pick.measures.nmu, 1);
+}
+
 TEST(Planner, MoveReachesItsTargetPose) {
   const Problem problem = read_scenario_file(scenario("move_free"));
   const Plan plan = plan_task(problem);

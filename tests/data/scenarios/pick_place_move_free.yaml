@@ -1,0 +1,36 @@
+# Obstacle-free pick -> place -> move (no table): every movement must have one movement unit.
+# The pick has no retreat, so the place starts at rest (docs/planner.md, "Hand-offs").
+# Format: docs/scenario-file.md.
+units: {length: mm, angle: deg}
+robot: {file: ../../../robots/aros.yaml, arm: right}
+start_posture: home
+
+objects:
+  - name: bottle        # ~ 91 x 92 x 198 mm, free-standing: no table, no obstacle
+    position: [-260, 100, 1001]
+    shape: {type: cylinder, diameter: 92, height: 198}
+
+targets:
+  # 30 cm straight ahead of the bottle; axes x_t = (0, 0, 1), z_t = (-0.259, -0.966, 0).
+  - name: T1
+    position: [-560, 100, 1001]
+    euler_zyx: [75, -90, 0]
+
+grasps:
+  # The bottle's grasp frame has T1's axes (experiments.md): the hand comes in along z_G,
+  # mostly from the robot's right, palm up along x_G = +z. Width from the cylinder (92 mm).
+  bottle: {position: [0, 0, 0], euler_zyx: [75, -90, 0]}
+
+task:
+  - name: pick_bottle
+    type: pick
+    object: bottle
+    approach: {direction: [0, 0, 1], distance: 100}   # the last 100 mm along the approach axis
+  - name: place_bottle
+    type: place
+    target: T1
+    approach: {direction: [-1, 0, 0], distance: 100}  # lower it the last 100 mm
+    retreat: {direction: [0, 0, -1], distance: 100}   # back out along -z_T, off the bottle
+  - name: move_home
+    type: move
+    posture: home
