@@ -680,7 +680,7 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
     problem.set_working_set(working);
     problem.set_start(y);
-    const SolveResult r = solve_ipopt(problem, options);
+    const SolveResult r = solve(problem, options);
     ++out.solves;
     out.solver_status = r.status;
     out.record.iterations += r.iterations;

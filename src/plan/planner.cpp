@@ -350,13 +350,15 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       m.failure_nlp = fail.nlp;
       m.failure_reason = fail.reason;
       m.phases.clear();  // never hand out what was not fully planned and checked
-    } else {
+    }
+    // Planning ends here; the measures describe the result and are not part of its cost.
+    m.solve_ms = ms_since(t0);
+    if (ok) {
       m.measures = movement_measures(c, m, false);
       m.measures_all_phases = movement_measures(c, m, true);
       m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
       state = m.end_state;
     }
-    m.solve_ms = ms_since(t0);
     return m;
   };
   auto clearances = [&](TargetClearanceSpec cs) {
@@ -529,7 +531,6 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
 }  // namespace
 
 Plan plan_task(const Problem& problem) {
-  const auto t0 = Clock::now();
   Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
             timing_options(problem.robot, problem.settings)};
   Plan plan;
@@ -541,7 +542,7 @@ Plan plan_task(const Problem& problem) {
     plan.movements.push_back(plan_movement(c, spec, state, scene, held, clock));
     if (!plan.movements.back().ok) break;
   }
-  plan.solve_ms = ms_since(t0);
+  for (const MovementResult& m : plan.movements) plan.solve_ms += m.solve_ms;
   return plan;
 }
 

@@ -422,7 +422,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     TargetPostureProblem problem(robot, request.start, request.hand, request.X_WP,
                                  std::move(subset), settings);
     problem.set_initial_arm(initial);
-    result.solve = solve_ipopt(problem, settings.target_solver);
+    result.solve = solve(problem, settings.target_solver);
     const SolveResult& solve = result.solve;
     ++result.rounds;
     result.active_pairs = problem.clearances().size();
@@ -455,7 +455,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   TargetPostureProblem pose_only(robot, request.start, request.hand, request.X_WP,
                                  ClearanceSet(all.spheres(), all.obstacles()), settings);
   pose_only.set_initial_arm(initial);
-  const SolveResult pose_solve = solve_ipopt(pose_only, settings.target_solver);
+  const SolveResult pose_solve = solve(pose_only, settings.target_solver);
   const bool pose_reachable =
       succeeded(pose_solve.status) && pose_solve.x.size() == pose_only.num_variables() &&
       pose_holds(pose_only.check(pose_only.clamp_to_bounds(pose_solve.x)), settings);

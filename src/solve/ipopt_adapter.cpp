@@ -7,99 +7,31 @@
 namespace hump::detail {
 namespace {
 
-// IPOPT's nlp_lower_bound_inf / nlp_upper_bound_inf defaults.
-constexpr double kIpoptInfinity = 1e19;
-
 using ConstMap = Eigen::Map<const Eigen::VectorXd>;
 using Map = Eigen::Map<Eigen::VectorXd>;
 
-// Violation of lower ≤ v ≤ upper, entry by entry; NaN counts as infinite.
-double violation(const Eigen::VectorXd& v, const Eigen::VectorXd& lower,
-                 const Eigen::VectorXd& upper) {
-  double worst = 0.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (std::isnan(v[i])) return std::numeric_limits<double>::infinity();
-    if (lower[i] > -kIpoptInfinity) worst = std::max(worst, lower[i] - v[i]);
-    if (upper[i] < kIpoptInfinity) worst = std::max(worst, v[i] - upper[i]);
-  }
-  return worst;
-}
-
-std::string check_pattern(const char* what, const SparsityPattern& p, int rows, int cols,
-                          bool lower_triangle) {
-  if (p.rows.size() != p.cols.size())
-    return std::string(what) + ": rows has " + std::to_string(p.rows.size()) +
-           " entries but cols has " + std::to_string(p.cols.size());
-  for (std::size_t k = 0; k < p.rows.size(); ++k) {
-    const int r = p.rows[k];
-    const int c = p.cols[k];
-    if (r < 0 || r >= rows || c < 0 || c >= cols)
-      return std::string(what) + " entry " + std::to_string(k) + " at (" + std::to_string(r) +
-             ", " + std::to_string(c) + ") is outside the " + std::to_string(rows) + " x " +
-             std::to_string(cols) + " matrix";
-    if (lower_triangle && c > r)
-      return std::string(what) + " entry " + std::to_string(k) + " at (" + std::to_string(r) +
-             ", " + std::to_string(c) + ") is above the diagonal; give the lower triangle only";
-  }
-  return {};
-}
-
-std::string check_bounds(const char* what, const Eigen::VectorXd& lower,
-                         const Eigen::VectorXd& upper) {
-  for (Eigen::Index i = 0; i < lower.size(); ++i) {
-    if (std::isnan(lower[i]) || std::isnan(upper[i]) || lower[i] > upper[i])
-      return std::string(what) + " " + std::to_string(i) + ": lower bound " +
-             std::to_string(lower[i]) + " should be <= upper bound " + std::to_string(upper[i]);
-  }
-  return {};
-}
-
 }  // namespace
-
-double max_bound_violation(const Eigen::VectorXd& x, const Eigen::VectorXd& x_lower,
-                           const Eigen::VectorXd& x_upper, const Eigen::VectorXd& g,
-                           const Eigen::VectorXd& g_lower, const Eigen::VectorXd& g_upper) {
-  if (x.size() != x_lower.size() || g.size() != g_lower.size())
-    return std::numeric_limits<double>::infinity();
-  return std::max(violation(x, x_lower, x_upper), violation(g, g_lower, g_upper));
-}
 
 IpoptAdapter::IpoptAdapter(NlpProblem& problem, bool exact_hessian, const WarmStart* warm)
     : problem_(problem), exact_hessian_(exact_hessian), warm_(warm) {
-  n_ = problem_.num_variables();
-  m_ = problem_.num_constraints();
+  NlpData d = read_nlp_data(problem_, exact_hessian_);
+  n_ = d.n;
+  m_ = d.m;
   if (n_ <= 0 || m_ < 0) return;  // validate() reports it
-  x_lower_.resize(n_);
-  x_upper_.resize(n_);
-  g_lower_.resize(m_);
-  g_upper_.resize(m_);
-  x0_.resize(n_);
-  problem_.bounds(x_lower_, x_upper_, g_lower_, g_upper_);
-  problem_.initial_point(x0_);
-  jacobian_ = problem_.jacobian_structure();
-  if (exact_hessian_) hessian_ = problem_.hessian_structure();
+  x_lower_ = std::move(d.x_lower);
+  x_upper_ = std::move(d.x_upper);
+  g_lower_ = std::move(d.g_lower);
+  g_upper_ = std::move(d.g_upper);
+  x0_ = std::move(d.x0);
+  jacobian_ = std::move(d.jacobian);
+  hessian_ = std::move(d.hessian);
   x_.resize(n_);
   lambda_.resize(m_);
 }
 
 std::string IpoptAdapter::validate() const {
-  const std::string prefix = "problem '" + problem_.name() + "': ";
-  if (n_ <= 0 || m_ < 0)
-    return prefix + "num_variables() = " + std::to_string(n_) + " should be > 0 and " +
-           "num_constraints() = " + std::to_string(m_) + " should be >= 0";
-  for (Eigen::Index i = 0; i < n_; ++i)
-    if (!std::isfinite(x0_[i]))
-      return prefix + "initial_point()[" + std::to_string(i) + "] = " + std::to_string(x0_[i]) +
-             " should be finite";
-  for (const std::string& message :
-       {check_bounds("variable", x_lower_, x_upper_),
-        check_bounds("constraint", g_lower_, g_upper_),
-        check_pattern("jacobian_structure()", jacobian_, m_, n_, false),
-        exact_hessian_ ? check_pattern("hessian_structure()", hessian_, n_, n_, true)
-                       : std::string()}) {
-    if (!message.empty()) return prefix + message;
-  }
-  return {};
+  const NlpData d{n_, m_, x_lower_, x_upper_, g_lower_, g_upper_, x0_, jacobian_, hessian_};
+  return validate_nlp_data(d, problem_.name(), exact_hessian_);
 }
 
 void IpoptAdapter::set_time_limit(std::chrono::steady_clock::time_point start, double seconds) {

@@ -18,14 +18,9 @@
 
 #include "hump/solve/nlp.hpp"
 #include "hump/solve/solver.hpp"
+#include "nlp_checks.hpp"
 
 namespace hump::detail {
-
-/// Largest violation of x_l ≤ x ≤ x_u and g_l ≤ g ≤ g_u (bounds with |b| ≥ 1e19 are absent);
-/// +inf when a value is NaN or the sizes do not match.
-double max_bound_violation(const Eigen::VectorXd& x, const Eigen::VectorXd& x_lower,
-                           const Eigen::VectorXd& x_upper, const Eigen::VectorXd& g,
-                           const Eigen::VectorXd& g_lower, const Eigen::VectorXd& g_upper);
 
 class IpoptAdapter final : public Ipopt::TNLP {
  public:

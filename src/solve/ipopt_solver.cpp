@@ -24,46 +24,6 @@ std::string shortest(double value) {
   return out.str();
 }
 
-void validate_options(const SolverOptions& o, const NlpProblem& problem) {
-  const auto positive = [](double v) { return v > 0.0 && !std::isnan(v); };
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("solve_ipopt: " + what);
-  };
-  if (!positive(o.tolerance) || !std::isfinite(o.tolerance))
-    fail("tolerance = " + std::to_string(o.tolerance) + " should be finite and > 0");
-  if (!positive(o.acceptable_tolerance) || !std::isfinite(o.acceptable_tolerance))
-    fail("acceptable_tolerance = " + std::to_string(o.acceptable_tolerance) +
-         " should be finite and > 0");
-  if (!positive(o.constraint_tolerance) || !std::isfinite(o.constraint_tolerance))
-    fail("constraint_tolerance = " + std::to_string(o.constraint_tolerance) +
-         " should be finite and > 0");
-  if (o.max_iterations < 0)
-    fail("max_iterations = " + std::to_string(o.max_iterations) + " should be >= 0");
-  if (!positive(o.max_wall_time))
-    fail("max_wall_time = " + std::to_string(o.max_wall_time) + " s should be > 0");
-  if (!positive(o.mu_init) || !std::isfinite(o.mu_init))
-    fail("mu_init = " + std::to_string(o.mu_init) + " should be finite and > 0");
-  if (o.print_level < 0 || o.print_level > 12)
-    fail("print_level = " + std::to_string(o.print_level) + " should be in [0, 12]");
-  if (!positive(o.derivative_test_tolerance))
-    fail("derivative_test_tolerance = " + std::to_string(o.derivative_test_tolerance) +
-         " should be > 0");
-  if (o.hessian == HessianMode::kExact && !problem.has_hessian())
-    fail("HessianMode::kExact but problem '" + problem.name() + "' has no Hessian");
-}
-
-void validate_warm_start(const WarmStart& w, int n, int m) {
-  const auto check = [](const char* what, const Eigen::VectorXd& v, int expected) {
-    if (v.size() != expected)
-      throw std::invalid_argument(std::string("solve_ipopt: warm start ") + what + " has " +
-                                  std::to_string(v.size()) + " entries, expected " +
-                                  std::to_string(expected));
-  };
-  check("multipliers_xl", w.multipliers_xl, n);
-  check("multipliers_xu", w.multipliers_xu, n);
-  check("multipliers_g", w.multipliers_g, m);
-}
-
 // Sets IPOPT options; a rejected option is a bug here, not the caller's, hence logic_error.
 void apply_options(Ipopt::OptionsList& list, const SolverOptions& o, bool warm) {
   const auto fail = [](const std::string& name) {
@@ -112,7 +72,7 @@ void apply_options(Ipopt::OptionsList& list, const SolverOptions& o, bool warm) 
 
 SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
                         const std::optional<WarmStart>& warm) {
-  validate_options(options, problem);
+  detail::validate_options(options, problem, "solve_ipopt");
   const bool use_warm = options.warm_start && warm.has_value();
 
   const Ipopt::SmartPtr<detail::IpoptAdapter> adapter = new detail::IpoptAdapter(
@@ -125,7 +85,9 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
     result.max_violation = std::numeric_limits<double>::infinity();
     return result;
   }
-  if (use_warm) validate_warm_start(*warm, problem.num_variables(), problem.num_constraints());
+  if (use_warm)
+    detail::validate_warm_start(*warm, problem.num_variables(), problem.num_constraints(),
+                                "solve_ipopt");
 
   const Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->RethrowNonIpoptException(false);

@@ -25,4 +25,20 @@ std::string_view to_string(SolveStatus status) {
   return "unknown";
 }
 
+std::string_view to_string(SolverBackend backend) {
+  switch (backend) {
+    case SolverBackend::kIpopt:
+      return "ipopt";
+    case SolverBackend::kDense:
+      return "dense";
+  }
+  return "unknown";
+}
+
+SolveResult solve(NlpProblem& problem, const SolverOptions& options,
+                  const std::optional<WarmStart>& warm) {
+  return options.backend == SolverBackend::kDense ? solve_dense(problem, options, warm)
+                                                  : solve_ipopt(problem, options, warm);
+}
+
 }  // namespace hump

@@ -53,7 +53,7 @@ struct MovementResult {
   std::string failure_reason;
   std::vector<PhaseResult> phases;
   std::vector<NlpRecord> nlps;
-  double solve_ms = 0.0;   ///< wall clock of the whole movement
+  double solve_ms = 0.0;   ///< wall clock of planning the movement (ms; the measures below excluded)
   /// Of the palm path (1 kHz resampling of the closed forms) over the movement's phases but
   /// its retreat: the paper's convention, where a retreat is the start of the next movement's
   /// transport ("Retreat phase"; its drink move has "NMU 0, 1 with the previous retreat").
@@ -65,7 +65,7 @@ struct MovementResult {
 
 struct Plan {
   std::vector<MovementResult> movements;
-  double solve_ms = 0.0;
+  double solve_ms = 0.0;  ///< sum of the movements' solve_ms (ms)
   bool ok() const {
     for (const auto& m : movements)
       if (!m.ok) return false;

@@ -1,5 +1,6 @@
 // Solving an NlpProblem: typed options, a status of our own, statistics. Backends: IPOPT
-// (the paper's solver; src/solve/, docs/solver.md); others later behind the same function.
+// (the paper's solver) and a dense interior-point method built for few variables and many
+// inequalities (docs/solver.md); solve() picks the one the options name.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,7 +17,15 @@ enum class HessianMode {
   kExact,          ///< the problem's hessian_values(); requires has_hessian()
 };
 
+enum class SolverBackend {
+  kIpopt,  ///< IPOPT 3.11 with MUMPS: the paper's solver, the reference
+  kDense,  ///< solve_dense: condensed n×n primal-dual interior point on Eigen
+};
+
+std::string_view to_string(SolverBackend backend);
+
 struct SolverOptions {
+  SolverBackend backend = SolverBackend::kIpopt;
   double tolerance = 1e-6;             ///< IPOPT tol
   double acceptable_tolerance = 1e-3;  ///< IPOPT acceptable_tol
   double constraint_tolerance = 1e-6;  ///< IPOPT constr_viol_tol (absolute, constraint units)
@@ -80,5 +89,19 @@ struct WarmStart {
 /// kExact without has_hessian() throw std::invalid_argument.
 SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
                         const std::optional<WarmStart>& warm = std::nullopt);
+
+/// Solves with the dense primal-dual interior-point method (docs/solver.md, "Dense backend"):
+/// for few variables (it factors an n×n matrix per iteration) and any number of inequality
+/// constraints. Same contract as solve_ipopt: statuses, multipliers with IPOPT's signs (so a
+/// result of either backend can warm-start the other), f, g and max_violation evaluated at
+/// the returned x, the problem left there; exceptions from callbacks propagate unchanged;
+/// malformed data → kProblemError naming the entry; bad options throw.
+/// `derivative_test` runs a central finite-difference check at the starting point.
+SolveResult solve_dense(NlpProblem& problem, const SolverOptions& options,
+                        const std::optional<WarmStart>& warm = std::nullopt);
+
+/// solve_ipopt or solve_dense, as options.backend says.
+SolveResult solve(NlpProblem& problem, const SolverOptions& options,
+                  const std::optional<WarmStart>& warm = std::nullopt);
 
 }  // namespace hump

@@ -1,0 +1,594 @@
+// solve_dense: a primal-dual interior-point method for NLPs with few variables and many
+// inequality constraints (docs/solver.md, "Dense backend"). The problem
+//
+//   min f(x)  s.t.  c(x) − s = 0, s ≥ 0   one row per finite side of g_l ≤ g ≤ g_u,
+//                   c_E(x) = 0            rows with g_l = g_u,
+//                   x_l ≤ x ≤ x_u         kept strictly inside by barrier terms,
+//
+// is solved through its barrier subproblems (monotone μ, as IPOPT's monotone strategy). The
+// Newton system is condensed to n×n, (W + AᵀΣA + D_x)Δx − A_Eᵀ Δy = r, and factored densely,
+// so an iteration costs O(m n²) — nothing like a sparse factorisation of an (n + 2m)-sized
+// system. A backtracking line search on an ℓ1 merit function globalises; W is a damped BFGS
+// matrix (or the problem's exact Hessian, regularised until positive definite).
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <sstream>
+
+#include "hump/solve/solver.hpp"
+#include "nlp_checks.hpp"
+
+namespace hump {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Vec = Eigen::VectorXd;
+using Mat = Eigen::MatrixXd;
+
+constexpr double kBoundRelax = 1e-8;     // bounds relaxed by this × max(1, |b|), as IPOPT
+constexpr double kPush = 1e-2;           // x0 pushed this far into its bounds (cold start)
+constexpr double kWarmPush = 1e-9;       // … and with a warm start
+constexpr double kSMax = 100.0;          // dual scaling of the optimality error (IPOPT's s_max)
+constexpr double kKappaEps = 10.0;       // barrier problem solved when its error ≤ κ_ε μ
+constexpr double kKappaMu = 0.2;         // μ ← max(μ_min, min(κ_μ μ, μ^θ_μ))
+constexpr double kThetaMu = 1.5;
+constexpr double kKappaSigma = 1e10;     // z kept within [μ/(κ s), κ μ/s]
+constexpr double kArmijo = 1e-4;
+constexpr double kRho = 0.1;             // penalty: predicted decrease ≥ ρ ν θ
+constexpr int kAcceptableIterations = 15;
+constexpr double kAcceptableViolation = 1e-2;
+constexpr double kMaxPenalty = 1e10;     // beyond it the constraints cannot be met: infeasible
+constexpr int kMaxBacktracks = 60;
+
+// Largest α ∈ (0, 1] with v + α dv ≥ (1 − τ) v for every entry (v > 0).
+double fraction_to_boundary(const Vec& v, const Vec& dv, double tau) {
+  double alpha = 1.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (dv[i] < 0.0) alpha = std::min(alpha, -tau * v[i] / dv[i]);
+  return alpha;
+}
+
+std::string number(double v) {
+  std::ostringstream out;
+  out.precision(6);
+  out << v;
+  return out.str();
+}
+
+class DenseInteriorPoint {
+ public:
+  DenseInteriorPoint(NlpProblem& problem, const detail::NlpData& data,
+                     const SolverOptions& options, const WarmStart* warm)
+      : p_(problem), d_(data), o_(options), warm_(warm) {}
+
+  SolveResult run();
+
+ private:
+  void setup();
+  bool evaluate_values(const Vec& x, double& f, Vec& g);  // false if not finite
+  void evaluate_derivatives();
+  void build_rows(const Vec& g, Vec& c, Vec& c_eq) const;
+  void build_row_jacobians();
+  double optimality_error(double mu) const;
+  void compute_residuals();
+  bool compute_step(double mu);
+  double merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, const Vec& s,
+               double mu) const;
+  void update_hessian(const Vec& step_x);
+  std::vector<std::string> check_derivatives();
+  void log(int iteration, double mu, double error, double alpha) const;
+
+  NlpProblem& p_;
+  const detail::NlpData& d_;
+  const SolverOptions& o_;
+  const WarmStart* warm_;
+
+  int n_ = 0, mi_ = 0, me_ = 0;
+  // Inequality rows: c_j = sign_j (g[index_j] − bound_j) ≥ 0. Equalities: g[eq_] = eq_bound_.
+  std::vector<int> row_index_, eq_index_;
+  Vec row_sign_, row_bound_, eq_bound_;
+  Vec xl_, xu_;                    // relaxed variable bounds (±inf where absent)
+  std::vector<int> lower_, upper_;  // variables with a finite lower / upper bound
+  Eigen::Array<bool, Eigen::Dynamic, 1> has_lower_, has_upper_;
+
+  // Iterate and its evaluations.
+  Vec x_, s_, z_, y_, vl_, vu_;
+  double f_ = 0.0;
+  Vec grad_, g_, jac_values_, c_, c_eq_;
+  Mat jac_, a_, a_eq_;
+  // Work arrays, sized once.
+  Mat w_, k_, k_reg_, sigma_a_, kkt_;
+  Vec r_d_, r_p_, rhs_, dx_, ds_, dz_, dy_, dvl_, dvu_, sigma_, kkt_rhs_, kkt_sol_;
+  Vec xt_, st_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_;
+  Mat a_old_, a_eq_old_;
+  Vec dist_l_, dist_u_;
+  Eigen::LLT<Mat> llt_;
+  Eigen::PartialPivLU<Mat> lu_;
+  double penalty_ = 1.0;
+  bool hessian_scaled_ = false;
+  bool exact_ = false;
+};
+
+void DenseInteriorPoint::setup() {
+  n_ = d_.n;
+  exact_ = o_.hessian == HessianMode::kExact;
+  const auto relax = [](double b) { return kBoundRelax * std::max(1.0, std::abs(b)); };
+  for (int i = 0; i < d_.m; ++i) {
+    const double lo = d_.g_lower[i], hi = d_.g_upper[i];
+    const bool has_lo = lo > -detail::kBoundInfinity, has_hi = hi < detail::kBoundInfinity;
+    if (has_lo && has_hi && lo == hi) {
+      eq_index_.push_back(i);
+      continue;
+    }
+    if (has_lo) row_index_.push_back(i);
+    if (has_hi) row_index_.push_back(i);
+  }
+  mi_ = static_cast<int>(row_index_.size());
+  me_ = static_cast<int>(eq_index_.size());
+  row_sign_.resize(mi_);
+  row_bound_.resize(mi_);
+  for (int j = 0, i_prev = -1; j < mi_; ++j) {
+    const int i = row_index_[static_cast<std::size_t>(j)];
+    const double lo = d_.g_lower[i];
+    // A row for a lower side comes first; a second row of the same i is its upper side.
+    const bool lower_side = lo > -detail::kBoundInfinity && i != i_prev;
+    row_sign_[j] = lower_side ? 1.0 : -1.0;
+    row_bound_[j] = lower_side ? lo - relax(lo) : d_.g_upper[i] + relax(d_.g_upper[i]);
+    i_prev = i;
+  }
+  eq_bound_.resize(me_);
+  for (int j = 0; j < me_; ++j) eq_bound_[j] = d_.g_lower[eq_index_[static_cast<std::size_t>(j)]];
+
+  xl_.resize(n_);
+  xu_.resize(n_);
+  has_lower_.resize(n_);
+  has_upper_.resize(n_);
+  for (int k = 0; k < n_; ++k) {
+    has_lower_[k] = d_.x_lower[k] > -detail::kBoundInfinity;
+    has_upper_[k] = d_.x_upper[k] < detail::kBoundInfinity;
+    xl_[k] = has_lower_[k] ? d_.x_lower[k] - relax(d_.x_lower[k])
+                           : -std::numeric_limits<double>::infinity();
+    xu_[k] = has_upper_[k] ? d_.x_upper[k] + relax(d_.x_upper[k])
+                           : std::numeric_limits<double>::infinity();
+    if (has_lower_[k]) lower_.push_back(k);
+    if (has_upper_[k]) upper_.push_back(k);
+  }
+
+  const auto m = d_.m;
+  grad_.resize(n_);
+  g_.resize(m);
+  gt_.resize(m);
+  jac_values_.resize(d_.jacobian.nonzeros());
+  jac_.resize(m, n_);
+  a_.resize(mi_, n_);
+  a_old_.resize(mi_, n_);
+  a_eq_.resize(me_, n_);
+  a_eq_old_.resize(me_, n_);
+  c_.resize(mi_);
+  ct_.resize(mi_);
+  c_eq_.resize(me_);
+  c_eq_t_.resize(me_);
+  w_ = Mat::Identity(n_, n_);
+  k_.resize(n_, n_);
+  k_reg_.resize(n_, n_);
+  sigma_a_.resize(mi_, n_);
+  kkt_.resize(n_ + me_, n_ + me_);
+  kkt_rhs_.resize(n_ + me_);
+  kkt_sol_.resize(n_ + me_);
+  for (Vec* v : {&r_d_, &rhs_, &dx_, &dvl_, &dvu_, &xt_, &grad_old_, &lagrangian_step_,
+                 &dist_l_, &dist_u_})
+    v->resize(n_);
+  for (Vec* v : {&r_p_, &ds_, &dz_, &sigma_, &st_}) v->resize(mi_);
+  dy_.resize(me_);
+  llt_ = Eigen::LLT<Mat>(n_);
+  lu_ = Eigen::PartialPivLU<Mat>(n_ + me_);
+}
+
+bool DenseInteriorPoint::evaluate_values(const Vec& x, double& f, Vec& g) {
+  p_.new_point(x);
+  f = p_.objective();
+  p_.constraints(g);
+  return std::isfinite(f) && g.allFinite();
+}
+
+void DenseInteriorPoint::evaluate_derivatives() {
+  p_.gradient(grad_);
+  p_.jacobian_values(jac_values_);
+  jac_.setZero();
+  for (int k = 0; k < d_.jacobian.nonzeros(); ++k)
+    jac_(d_.jacobian.rows[static_cast<std::size_t>(k)],
+         d_.jacobian.cols[static_cast<std::size_t>(k)]) += jac_values_[k];
+  build_row_jacobians();
+}
+
+void DenseInteriorPoint::build_rows(const Vec& g, Vec& c, Vec& c_eq) const {
+  for (int j = 0; j < mi_; ++j)
+    c[j] = row_sign_[j] * (g[row_index_[static_cast<std::size_t>(j)]] - row_bound_[j]);
+  for (int j = 0; j < me_; ++j) c_eq[j] = g[eq_index_[static_cast<std::size_t>(j)]] - eq_bound_[j];
+}
+
+void DenseInteriorPoint::build_row_jacobians() {
+  for (int j = 0; j < mi_; ++j)
+    a_.row(j) = row_sign_[j] * jac_.row(row_index_[static_cast<std::size_t>(j)]);
+  for (int j = 0; j < me_; ++j) a_eq_.row(j) = jac_.row(eq_index_[static_cast<std::size_t>(j)]);
+}
+
+void DenseInteriorPoint::compute_residuals() {
+  r_d_ = grad_;
+  r_d_.noalias() -= a_.transpose() * z_;
+  r_d_.noalias() -= a_eq_.transpose() * y_;
+  r_d_ -= vl_;
+  r_d_ += vu_;
+  r_p_ = c_ - s_;
+  for (int k = 0; k < n_; ++k) {
+    dist_l_[k] = has_lower_[k] ? x_[k] - xl_[k] : 1.0;
+    dist_u_[k] = has_upper_[k] ? xu_[k] - x_[k] : 1.0;
+  }
+}
+
+// IPOPT's scaled optimality error of the barrier problem for μ (μ = 0: the NLP's).
+double DenseInteriorPoint::optimality_error(double mu) const {
+  const double nl = static_cast<double>(lower_.size()), nu = static_cast<double>(upper_.size());
+  const double duals = z_.lpNorm<1>() + y_.lpNorm<1>() + vl_.lpNorm<1>() + vu_.lpNorm<1>();
+  const double count = mi_ + me_ + nl + nu;
+  const double s_d = count > 0 ? std::max(kSMax, duals / count) / kSMax : 1.0;
+  const double bound_duals = z_.lpNorm<1>() + vl_.lpNorm<1>() + vu_.lpNorm<1>();
+  const double count_c = mi_ + nl + nu;
+  const double s_c = count_c > 0 ? std::max(kSMax, bound_duals / count_c) / kSMax : 1.0;
+  double comp = 0.0;
+  for (int j = 0; j < mi_; ++j) comp = std::max(comp, std::abs(s_[j] * z_[j] - mu));
+  for (int k : lower_) comp = std::max(comp, std::abs(dist_l_[k] * vl_[k] - mu));
+  for (int k : upper_) comp = std::max(comp, std::abs(dist_u_[k] * vu_[k] - mu));
+  double err = r_d_.lpNorm<Eigen::Infinity>() / s_d;
+  if (mi_ > 0) err = std::max(err, r_p_.lpNorm<Eigen::Infinity>());
+  if (me_ > 0) err = std::max(err, c_eq_.lpNorm<Eigen::Infinity>());
+  return std::max(err, comp / s_c);
+}
+
+// The condensed Newton step of the barrier problem for μ; false if it could not be factored.
+bool DenseInteriorPoint::compute_step(double mu) {
+  for (int j = 0; j < mi_; ++j) sigma_[j] = z_[j] / s_[j];
+  sigma_a_ = sigma_.asDiagonal() * a_;
+  k_ = w_;
+  k_.noalias() += a_.transpose() * sigma_a_;
+  rhs_ = -grad_;
+  rhs_.noalias() += a_eq_.transpose() * y_;
+  // −Aᵀ(Σ r_p − μ/s) on the right-hand side.
+  for (int j = 0; j < mi_; ++j) st_[j] = mu / s_[j] - sigma_[j] * r_p_[j];  // st_ as scratch
+  rhs_.noalias() += a_.transpose() * st_;
+  for (int k : lower_) {
+    k_(k, k) += vl_[k] / dist_l_[k];
+    rhs_[k] += mu / dist_l_[k];
+  }
+  for (int k : upper_) {
+    k_(k, k) += vu_[k] / dist_u_[k];
+    rhs_[k] -= mu / dist_u_[k];
+  }
+  // Regularise until K is positive definite (needed with an exact Hessian; BFGS keeps W ≻ 0).
+  double delta = 0.0;
+  bool factored = false;
+  for (int attempt = 0; attempt < 30 && !factored; ++attempt) {
+    k_reg_ = k_;
+    if (delta > 0.0) k_reg_.diagonal().array() += delta;
+    llt_.compute(k_reg_);
+    if (llt_.info() == Eigen::Success) {
+      if (me_ == 0) {
+        dx_ = llt_.solve(rhs_);
+        factored = dx_.allFinite();
+      } else {
+        // K ≻ 0 makes the saddle-point system nonsingular when A_E has full row rank.
+        kkt_.setZero();
+        kkt_.topLeftCorner(n_, n_) = k_reg_;
+        kkt_.topRightCorner(n_, me_) = -a_eq_.transpose();
+        kkt_.bottomLeftCorner(me_, n_) = a_eq_;
+        kkt_.bottomRightCorner(me_, me_).diagonal().setConstant(-1e-10);
+        kkt_rhs_.head(n_) = rhs_;
+        kkt_rhs_.tail(me_) = -c_eq_;
+        lu_.compute(kkt_);
+        kkt_sol_ = lu_.solve(kkt_rhs_);
+        factored = kkt_sol_.allFinite();
+        if (factored) {
+          dx_ = kkt_sol_.head(n_);
+          dy_ = kkt_sol_.tail(me_);
+        }
+      }
+    }
+    delta = delta == 0.0 ? 1e-8 * std::max(1.0, k_.diagonal().cwiseAbs().maxCoeff()) : delta * 10.0;
+  }
+  if (!factored) return false;
+  if (!dx_.allFinite()) return false;
+  ds_ = r_p_;
+  ds_.noalias() += a_ * dx_;
+  for (int j = 0; j < mi_; ++j) dz_[j] = mu / s_[j] - z_[j] - sigma_[j] * ds_[j];
+  dvl_.setZero();
+  dvu_.setZero();
+  for (int k : lower_) dvl_[k] = mu / dist_l_[k] - vl_[k] - vl_[k] / dist_l_[k] * dx_[k];
+  for (int k : upper_) dvu_[k] = mu / dist_u_[k] - vu_[k] + vu_[k] / dist_u_[k] * dx_[k];
+  return true;
+}
+
+double DenseInteriorPoint::merit(double f, const Vec& c, const Vec& c_eq, const Vec& x,
+                                 const Vec& s, double mu) const {
+  double barrier = 0.0;
+  for (int j = 0; j < mi_; ++j) barrier += std::log(s[j]);
+  for (int k : lower_) barrier += std::log(x[k] - xl_[k]);
+  for (int k : upper_) barrier += std::log(xu_[k] - x[k]);
+  const double theta = (c - s).lpNorm<1>() + c_eq.lpNorm<1>();
+  return f - mu * barrier + penalty_ * theta;
+}
+
+// Damped BFGS (Powell) on the Lagrangian's x-gradient; the first update scales W first.
+void DenseInteriorPoint::update_hessian(const Vec& step_x) {
+  if (exact_) {
+    Vec lambda = Vec::Zero(d_.m);
+    for (int j = 0; j < mi_; ++j) lambda[row_index_[static_cast<std::size_t>(j)]] -= row_sign_[j] * z_[j];
+    for (int j = 0; j < me_; ++j) lambda[eq_index_[static_cast<std::size_t>(j)]] -= y_[j];
+    Vec values(d_.hessian.nonzeros());
+    p_.hessian_values(1.0, lambda, values);
+    w_.setZero();
+    for (int k = 0; k < d_.hessian.nonzeros(); ++k) {
+      const int r = d_.hessian.rows[static_cast<std::size_t>(k)];
+      const int c = d_.hessian.cols[static_cast<std::size_t>(k)];
+      w_(r, c) += values[k];
+      if (r != c) w_(c, r) += values[k];
+    }
+    return;
+  }
+  // y = ∇L(x⁺) − ∇L(x) with the new multipliers (bound terms are linear and cancel).
+  lagrangian_step_ = grad_ - grad_old_;
+  lagrangian_step_.noalias() -= (a_ - a_old_).transpose() * z_;
+  lagrangian_step_.noalias() -= (a_eq_ - a_eq_old_).transpose() * y_;
+  const double sy = step_x.dot(lagrangian_step_);
+  const double ss = step_x.squaredNorm();
+  if (ss <= 1e-300 || !std::isfinite(sy)) return;
+  if (!hessian_scaled_ && sy > 0.0) {
+    w_ = Mat::Identity(n_, n_) * (lagrangian_step_.squaredNorm() / sy);
+    hessian_scaled_ = true;
+  }
+  const Vec ws = w_ * step_x;
+  const double sws = step_x.dot(ws);
+  if (sws <= 1e-300) return;
+  Vec r = lagrangian_step_;
+  double sr = sy;
+  if (sy < 0.2 * sws) {
+    const double theta = 0.8 * sws / (sws - sy);
+    r = theta * lagrangian_step_ + (1.0 - theta) * ws;
+    sr = step_x.dot(r);
+  }
+  w_.noalias() += r * r.transpose() / sr;
+  w_.noalias() -= ws * ws.transpose() / sws;
+}
+
+std::vector<std::string> DenseInteriorPoint::check_derivatives() {
+  std::vector<std::string> flagged;
+  const double tol = o_.derivative_test_tolerance;
+  const auto relative = [](double given, double fd) {
+    return std::abs(given - fd) / std::max(1.0, std::abs(fd));
+  };
+  Vec xp = x_, g_plus(d_.m), g_minus(d_.m);
+  Mat fd_jac(d_.m, n_);
+  Vec fd_grad(n_);
+  for (int k = 0; k < n_; ++k) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x_[k]));
+    double f_plus = 0.0, f_minus = 0.0;
+    xp[k] = x_[k] + h;
+    evaluate_values(xp, f_plus, g_plus);
+    xp[k] = x_[k] - h;
+    evaluate_values(xp, f_minus, g_minus);
+    xp[k] = x_[k];
+    fd_grad[k] = (f_plus - f_minus) / (2 * h);
+    fd_jac.col(k) = (g_plus - g_minus) / (2 * h);
+  }
+  evaluate_values(x_, f_, g_);
+  evaluate_derivatives();
+  for (int k = 0; k < n_; ++k)
+    if (relative(grad_[k], fd_grad[k]) > tol)
+      flagged.push_back("grad_f[" + std::to_string(k) + "] = " + number(grad_[k]) + " ~ " +
+                        number(fd_grad[k]) + " [" + number(relative(grad_[k], fd_grad[k])) + "]");
+  for (int i = 0; i < d_.m; ++i)
+    for (int k = 0; k < n_; ++k)
+      if (relative(jac_(i, k), fd_jac(i, k)) > tol)
+        flagged.push_back("jac_g [" + std::to_string(i) + "," + std::to_string(k) + "] = " +
+                          number(jac_(i, k)) + " ~ " + number(fd_jac(i, k)) + " [" +
+                          number(relative(jac_(i, k), fd_jac(i, k))) + "]");
+  return flagged;
+}
+
+void DenseInteriorPoint::log(int iteration, double mu, double error, double alpha) const {
+  if (o_.print_level <= 0) return;
+  std::cerr << "dense " << iteration << ": f " << number(f_) << " err " << number(error)
+            << " viol " << number(r_p_.size() ? r_p_.cwiseMin(0.0).cwiseAbs().maxCoeff() : 0.0)
+            << " mu " << number(mu) << " nu " << number(penalty_) << " alpha " << number(alpha)
+            << "\n";
+}
+
+SolveResult DenseInteriorPoint::run() {
+  setup();
+  const auto start = Clock::now();
+  SolveResult result;
+  const bool warm = warm_ != nullptr;
+  const double push = warm ? kWarmPush : kPush;
+
+  // Starting point: x0 pushed strictly inside its (relaxed) bounds.
+  x_ = d_.x0;
+  for (int k = 0; k < n_; ++k) {
+    const double width = xu_[k] - xl_[k];
+    const double lo_push = has_lower_[k] ? std::min(push * std::max(1.0, std::abs(xl_[k])),
+                                                    has_upper_[k] ? 0.5 * width : 1e300)
+                                         : 0.0;
+    const double hi_push = has_upper_[k] ? std::min(push * std::max(1.0, std::abs(xu_[k])),
+                                                    has_lower_[k] ? 0.5 * width : 1e300)
+                                         : 0.0;
+    if (has_lower_[k]) x_[k] = std::max(x_[k], xl_[k] + lo_push);
+    if (has_upper_[k]) x_[k] = std::min(x_[k], xu_[k] - hi_push);
+  }
+  const auto finish = [&](SolveStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.x = x_;
+    result.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    result.multipliers_g = Vec::Zero(d_.m);
+    if (z_.size() == mi_ && y_.size() == me_) {
+      for (int j = 0; j < mi_; ++j)
+        result.multipliers_g[row_index_[static_cast<std::size_t>(j)]] -= row_sign_[j] * z_[j];
+      for (int j = 0; j < me_; ++j) result.multipliers_g[eq_index_[static_cast<std::size_t>(j)]] -= y_[j];
+    }
+    result.multipliers_xl = vl_.size() == n_ ? vl_ : Vec::Zero(n_);
+    result.multipliers_xu = vu_.size() == n_ ? vu_ : Vec::Zero(n_);
+    p_.new_point(result.x);
+    result.objective = p_.objective();
+    result.g.resize(d_.m);
+    p_.constraints(result.g);
+    result.max_violation = detail::max_bound_violation(result.x, d_.x_lower, d_.x_upper, result.g,
+                                                       d_.g_lower, d_.g_upper);
+    return result;
+  };
+
+  if (!evaluate_values(x_, f_, g_)) return finish(SolveStatus::kNumericalError, "non-finite f or g at the starting point");
+  evaluate_derivatives();
+  if (!grad_.allFinite() || !jac_.allFinite())
+    return finish(SolveStatus::kNumericalError, "non-finite derivatives at the starting point");
+  if (o_.derivative_test) result.derivative_errors = check_derivatives();
+  build_rows(g_, c_, c_eq_);
+
+  double mu = o_.mu_init;
+  s_.resize(mi_);
+  for (int j = 0; j < mi_; ++j) s_[j] = std::max(c_[j], push * std::max(1.0, std::abs(c_[j])));
+  z_ = Vec::Ones(mi_);
+  y_ = Vec::Zero(me_);
+  vl_ = Vec::Zero(n_);
+  vu_ = Vec::Zero(n_);
+  for (int k : lower_) vl_[k] = 1.0;
+  for (int k : upper_) vu_[k] = 1.0;
+  if (warm) {
+    // IPOPT's signs: L = f + Σ λ_i g_i, an active lower side has λ_i < 0.
+    for (int j = 0; j < mi_; ++j) {
+      const double lambda = warm_->multipliers_g[row_index_[static_cast<std::size_t>(j)]];
+      z_[j] = std::max(1e-9, row_sign_[j] > 0 ? -lambda : lambda);
+    }
+    for (int j = 0; j < me_; ++j) y_[j] = -warm_->multipliers_g[eq_index_[static_cast<std::size_t>(j)]];
+    for (int k : lower_) vl_[k] = std::max(1e-9, warm_->multipliers_xl[k]);
+    for (int k : upper_) vu_[k] = std::max(1e-9, warm_->multipliers_xu[k]);
+  }
+  const double mu_min = std::min(o_.tolerance, o_.constraint_tolerance) / 10.0;
+
+  int acceptable = 0;
+  double alpha = 0.0;
+  for (int iter = 0;; ++iter) {
+    compute_residuals();
+    const double error = optimality_error(0.0);
+    const double violation =
+        detail::max_bound_violation(x_, d_.x_lower, d_.x_upper, g_, d_.g_lower, d_.g_upper);
+    log(iter, mu, error, alpha);
+    result.iterations = iter;
+    if (error <= o_.tolerance && violation <= o_.constraint_tolerance)
+      return finish(SolveStatus::kSolved, "solved");
+    acceptable = error <= o_.acceptable_tolerance && violation <= kAcceptableViolation ? acceptable + 1 : 0;
+    if (acceptable >= kAcceptableIterations)
+      return finish(SolveStatus::kSolvedAcceptable, "solved to the acceptable level");
+    if (iter >= o_.max_iterations) return finish(SolveStatus::kMaxIterations, "iteration limit");
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    if (elapsed > o_.max_wall_time)
+      return finish(SolveStatus::kMaxTime, "wall-clock limit of " + number(o_.max_wall_time) + " s reached");
+    while (mu > mu_min && optimality_error(mu) <= kKappaEps * mu)
+      mu = std::max(mu_min, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+
+    if (!compute_step(mu)) return finish(SolveStatus::kNumericalError, "the Newton matrix could not be factored");
+    const double tau = std::max(0.99, 1.0 - mu);
+    double alpha_p = fraction_to_boundary(s_, ds_, tau);
+    double alpha_d = fraction_to_boundary(z_, dz_, tau);
+    for (int k : lower_) {
+      if (dx_[k] < 0.0) alpha_p = std::min(alpha_p, -tau * dist_l_[k] / dx_[k]);
+      if (dvl_[k] < 0.0) alpha_d = std::min(alpha_d, -tau * vl_[k] / dvl_[k]);
+    }
+    for (int k : upper_) {
+      if (dx_[k] > 0.0) alpha_p = std::min(alpha_p, tau * dist_u_[k] / dx_[k]);
+      if (dvu_[k] < 0.0) alpha_d = std::min(alpha_d, -tau * vu_[k] / dvu_[k]);
+    }
+
+    // Merit slope along the step; raise the penalty until the step is a descent direction.
+    double slope_barrier = grad_.dot(dx_);
+    for (int j = 0; j < mi_; ++j) slope_barrier -= mu * ds_[j] / s_[j];
+    for (int k : lower_) slope_barrier -= mu * dx_[k] / dist_l_[k];
+    for (int k : upper_) slope_barrier += mu * dx_[k] / dist_u_[k];
+    const double theta = r_p_.lpNorm<1>() + c_eq_.lpNorm<1>();
+    if (theta > 0.0) {
+      const double curvature = std::max(0.0, 0.5 * dx_.dot(w_ * dx_));
+      const double needed = (slope_barrier + curvature) / ((1.0 - kRho) * theta);
+      if (needed > penalty_) penalty_ = std::max(needed, 2.0 * penalty_);
+    }
+    if (penalty_ > kMaxPenalty)
+      return finish(SolveStatus::kInfeasible, "converging to a point that violates the constraints");
+    const double slope = slope_barrier - penalty_ * theta;
+    const double phi0 = merit(f_, c_, c_eq_, x_, s_, mu);
+
+    double f_trial = 0.0;
+    bool accepted = false;
+    alpha = alpha_p;
+    for (int bt = 0; bt < kMaxBacktracks; ++bt, alpha *= 0.5) {
+      xt_ = x_ + alpha * dx_;
+      st_ = s_ + alpha * ds_;
+      if (!evaluate_values(xt_, f_trial, gt_)) continue;
+      build_rows(gt_, ct_, c_eq_t_);
+      if (merit(f_trial, ct_, c_eq_t_, xt_, st_, mu) <= phi0 + kArmijo * alpha * slope) {
+        accepted = true;
+        break;
+      }
+    }
+    if (!accepted) {
+      p_.new_point(x_);  // back where the iterate is
+      if (theta > o_.constraint_tolerance)
+        return finish(SolveStatus::kInfeasible, "no step reduces the constraint violation");
+      return finish(SolveStatus::kNumericalError, "line search failed");
+    }
+    grad_old_ = grad_;
+    a_old_ = a_;
+    a_eq_old_ = a_eq_;
+    const Vec step_x = xt_ - x_;
+    x_ = xt_;
+    f_ = f_trial;
+    g_ = gt_;
+    c_ = ct_;
+    c_eq_ = c_eq_t_;
+    // Slack reset: s ≥ c never raises the merit and removes slack the constraints do not need.
+    s_ = st_.cwiseMax(c_);
+    evaluate_derivatives();
+    if (!grad_.allFinite() || !jac_.allFinite())
+      return finish(SolveStatus::kNumericalError, "non-finite derivatives");
+    z_ += alpha_d * dz_;
+    vl_ += alpha_d * dvl_;
+    vu_ += alpha_d * dvu_;
+    y_ += alpha * dy_;
+    for (int j = 0; j < mi_; ++j)
+      z_[j] = std::clamp(z_[j], mu / (kKappaSigma * s_[j]), kKappaSigma * mu / s_[j]);
+    update_hessian(step_x);
+  }
+}
+
+}  // namespace
+
+SolveResult solve_dense(NlpProblem& problem, const SolverOptions& options,
+                        const std::optional<WarmStart>& warm) {
+  detail::validate_options(options, problem, "solve_dense");
+  const bool exact = options.hessian == HessianMode::kExact;
+  const detail::NlpData data = detail::read_nlp_data(problem, exact);
+  if (const std::string error = detail::validate_nlp_data(data, problem.name(), exact);
+      !error.empty()) {
+    SolveResult r;
+    r.status = SolveStatus::kProblemError;
+    r.message = error;
+    r.x = data.x0;
+    r.max_violation = std::numeric_limits<double>::infinity();
+    return r;
+  }
+  const bool use_warm = options.warm_start && warm.has_value();
+  if (use_warm) detail::validate_warm_start(*warm, data.n, data.m, "solve_dense");
+  DenseInteriorPoint ipm(problem, data, options, use_warm ? &*warm : nullptr);
+  return ipm.run();
+}
+
+}  // namespace hump
