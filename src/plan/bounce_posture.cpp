@@ -686,6 +686,8 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
     out.record.iterations += r.iterations;
     out.record.solve_ms += r.solve_ms;
     out.record.max_violation = r.max_violation;
+    out.record.backend = r.backend;
+    out.record.fallbacks += r.fallback ? 1 : 0;
     out.derivative_errors.insert(out.derivative_errors.end(), r.derivative_errors.begin(),
                                  r.derivative_errors.end());
     if (!succeeded(r.status)) {

@@ -184,6 +184,7 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
   initial_arm_ = start_arm_;
   hand_ = hand;
   position_tolerance_ = settings.position_tolerance;
+  clearance_margin_ = settings.target_clearance_margin;
   orientation_tolerance_ = settings.orientation_tolerance;
   q_.resize(dof);
   g_clear_.resize(clearances_.size());
@@ -202,7 +203,7 @@ void TargetPostureProblem::bounds(Eigen::Ref<Eigen::VectorXd> x_lower,
   g_upper.head<3>().setConstant(box);
   g_lower[kOrientationRow] = -kNlpInfinity;
   g_upper[kOrientationRow] = orientation_tolerance_;
-  g_lower.tail(clearances_.size()).setZero();
+  g_lower.tail(clearances_.size()).setConstant(clearance_margin_);
   g_upper.tail(clearances_.size()).setConstant(kNlpInfinity);
 }
 
@@ -431,6 +432,8 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     result.record.objective = solve.objective;
     result.record.max_violation = solve.max_violation;
     result.record.solve_ms += solve.solve_ms;
+    result.record.backend = solve.backend;
+    result.record.fallbacks += solve.fallback ? 1 : 0;
     if (solve.status == SolveStatus::kProblemError || solve.status == SolveStatus::kSolverError ||
         solve.x.size() != full.num_variables())
       return finish(TargetPostureStatus::kSolverFailure,

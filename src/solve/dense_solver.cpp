@@ -428,6 +428,7 @@ SolveResult DenseInteriorPoint::run() {
   }
   const auto finish = [&](SolveStatus status, std::string message) {
     result.status = status;
+    result.backend = SolverBackend::kDense;
     result.message = std::move(message);
     result.x = x_;
     result.solve_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -478,6 +479,7 @@ SolveResult DenseInteriorPoint::run() {
 
   int acceptable = 0;
   double alpha = 0.0;
+  bool restarted = false;
   for (int iter = 0;; ++iter) {
     compute_residuals();
     const double error = optimality_error(0.0);
@@ -519,7 +521,7 @@ SolveResult DenseInteriorPoint::run() {
     if (theta > 0.0) {
       const double curvature = std::max(0.0, 0.5 * dx_.dot(w_ * dx_));
       const double needed = (slope_barrier + curvature) / ((1.0 - kRho) * theta);
-      if (needed > penalty_) penalty_ = std::max(needed, 2.0 * penalty_);
+      if (needed > penalty_) penalty_ = needed + 1.0;
     }
     if (penalty_ > kMaxPenalty)
       return finish(SolveStatus::kInfeasible, "converging to a point that violates the constraints");
@@ -541,10 +543,19 @@ SolveResult DenseInteriorPoint::run() {
     }
     if (!accepted) {
       p_.new_point(x_);  // back where the iterate is
+      // A stale quasi-Newton matrix is the usual cause: restart it once before giving up.
+      if (!exact_ && !restarted) {
+        w_ = Mat::Identity(n_, n_);
+        hessian_scaled_ = false;
+        restarted = true;
+        evaluate_derivatives();
+        continue;
+      }
       if (theta > o_.constraint_tolerance)
         return finish(SolveStatus::kInfeasible, "no step reduces the constraint violation");
       return finish(SolveStatus::kNumericalError, "line search failed");
     }
+    restarted = false;
     grad_old_ = grad_;
     a_old_ = a_;
     a_eq_old_ = a_eq_;

@@ -37,8 +37,17 @@ std::string_view to_string(SolverBackend backend) {
 
 SolveResult solve(NlpProblem& problem, const SolverOptions& options,
                   const std::optional<WarmStart>& warm) {
-  return options.backend == SolverBackend::kDense ? solve_dense(problem, options, warm)
-                                                  : solve_ipopt(problem, options, warm);
+  if (options.backend != SolverBackend::kDense) return solve_ipopt(problem, options, warm);
+  SolveResult dense = solve_dense(problem, options, warm);
+  if (succeeded(dense.status) || dense.status == SolveStatus::kProblemError ||
+      !options.ipopt_fallback)
+    return dense;
+  SolveResult reference = solve_ipopt(problem, options, warm);
+  reference.fallback = true;
+  reference.dense_status = dense.status;
+  reference.solve_ms += dense.solve_ms;
+  reference.iterations += dense.iterations;
+  return reference;
 }
 
 }  // namespace hump

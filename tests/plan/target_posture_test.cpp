@@ -282,7 +282,8 @@ TEST(TargetPostureProblem, StructureBoundsAndNames) {
   EXPECT_TRUE(xu.isApprox((robot.q_max.head(n).array() - settings.limit_margin).matrix()));
   EXPECT_NEAR(gu[0], settings.position_tolerance / std::sqrt(3.0), 1e-18);
   EXPECT_EQ(gu[TargetPostureProblem::kOrientationRow], settings.orientation_tolerance);
-  EXPECT_EQ(gl[TargetPostureProblem::kFirstClearanceRow], 0.0);
+  EXPECT_EQ(gl[TargetPostureProblem::kFirstClearanceRow], settings.target_clearance_margin);
+  EXPECT_GT(settings.target_clearance_margin, 0.0);
   for (int r = 0; r < m; ++r) EXPECT_FALSE(problem.constraint_name(r).empty()) << r;
   EXPECT_EQ(problem.constraint_name(1), "palm position y");
   EXPECT_NE(problem.constraint_name(m - 1).find("clearance "), std::string::npos);

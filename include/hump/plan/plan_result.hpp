@@ -27,6 +27,8 @@ struct NlpRecord {
   double objective = 0.0;
   double max_violation = 0.0;
   double solve_ms = 0.0;
+  SolverBackend backend = SolverBackend::kIpopt;  ///< of the last solve
+  int fallbacks = 0;  ///< solves that fell back to IPOPT after the dense backend failed
 };
 
 /// One phase of a planned movement.

@@ -23,6 +23,10 @@ struct PlannerSettings {
   double body_clearance = 0.02;
   double target_clearance = 0.01;
   double target_clearance_fade = 0.2;
+  /// Extra clearance (m) a target posture keeps beyond ζ: the closest feasible posture to θ₀
+  /// sits on an active clearance, which the direct movement approaches from the colliding
+  /// side, so with no margin its last instants collide where no bounce can help (s(τ) → 0).
+  double target_clearance_margin = 0.001;
   /// Margin kept inside every joint limit (rad); the original kept 1°.
   double limit_margin = std::numbers::pi / 180.0;
   /// Number of steps bounds N_min, N_max of (36); t_b of (14).

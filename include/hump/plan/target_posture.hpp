@@ -79,7 +79,7 @@ struct TargetPostureCheck {
 ///   objective (7):  Σ_k λ_k (θ₀,k − θ_k)²                                   (rad²)
 ///   rows 0–2 (9):   −tol_p/√3 ≤ (p_P(θ) − p*)_i ≤ tol_p/√3                   (m)
 ///   row 3 (9):      ‖x_H(θ) − x_t‖² + ‖z_H(θ) − z_t‖² ≤ tol_o                (dimensionless)
-///   rows 4… (10):   g_k(θ) = d_k − r_k − ζ_k ≥ 0, one per clearance pair     (m)
+///   rows 4… (10):   g_k(θ) = d_k − r_k − ζ_k ≥ margin, one per clearance pair (m)
 ///   bounds (11):    q_min + margin ≤ θ ≤ q_max − margin                      (rad)
 /// The box on the position error keeps ‖p_P − p*‖ ≤ tol_p. Jacobian rows are dense over the
 /// arm joints. Kinematics are computed once per new_point; constraint values and Jacobians on
@@ -143,7 +143,7 @@ class TargetPostureProblem final : public NlpProblem {
   int n_ = 0;
   Eigen::VectorXd start_arm_, initial_arm_, hand_, lambda_, lower_, upper_;
   Eigen::Isometry3d X_WP_;
-  double position_tolerance_ = 0.0, orientation_tolerance_ = 0.0;
+  double position_tolerance_ = 0.0, orientation_tolerance_ = 0.0, clearance_margin_ = 0.0;
 
   // Cache at the point of the last new_point().
   Eigen::VectorXd x_, q_;

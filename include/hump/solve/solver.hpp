@@ -25,7 +25,11 @@ enum class SolverBackend {
 std::string_view to_string(SolverBackend backend);
 
 struct SolverOptions {
-  SolverBackend backend = SolverBackend::kIpopt;
+  /// The dense backend is the default (docs/performance.md); kIpopt is the paper's reference.
+  SolverBackend backend = SolverBackend::kDense;
+  /// With kDense: when the dense solve fails (any status but success or a problem error),
+  /// solve again with IPOPT from the same start and return that (SolveResult::fallback).
+  bool ipopt_fallback = true;
   double tolerance = 1e-6;             ///< IPOPT tol
   double acceptable_tolerance = 1e-3;  ///< IPOPT acceptable_tol
   double constraint_tolerance = 1e-6;  ///< IPOPT constr_viol_tol (absolute, constraint units)
@@ -68,6 +72,11 @@ struct SolveResult {
   int iterations = 0;
   double solve_ms = 0.0;  ///< wall-clock
   std::string message;    ///< the solver's word (return code name, exception text)
+  /// Which backend produced this result, and whether it was IPOPT after a failed dense solve
+  /// (then dense_status holds what the dense backend said).
+  SolverBackend backend = SolverBackend::kIpopt;
+  bool fallback = false;
+  SolveStatus dense_status = SolveStatus::kSolved;
   /// Derivative checker findings (derivative_test): entries flagged, empty when clean.
   std::vector<std::string> derivative_errors;
 
@@ -100,7 +109,8 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
 SolveResult solve_dense(NlpProblem& problem, const SolverOptions& options,
                         const std::optional<WarmStart>& warm = std::nullopt);
 
-/// solve_ipopt or solve_dense, as options.backend says.
+/// solve_ipopt or solve_dense, as options.backend says (with the IPOPT fallback of
+/// options.ipopt_fallback).
 SolveResult solve(NlpProblem& problem, const SolverOptions& options,
                   const std::optional<WarmStart>& warm = std::nullopt);
 
