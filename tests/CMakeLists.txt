@@ -13,7 +13,7 @@ function(hump_add_test)
   gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module robot scene trajectory metrics io solve plan cli)
+foreach(module robot scene trajectory metrics io solve plan cli viewer stress report experiments verify)
   add_subdirectory(${module})
 endforeach()
 
@@ -33,3 +33,9 @@ hump_add_slow_run(NAME slow_trajectory_properties TARGET trajectory_property_tes
 hump_add_slow_run(NAME slow_metrics_properties TARGET metrics_property_test CASES 5000 SEED 4)
 hump_add_slow_run(NAME slow_planner_properties TARGET plan_planner_property_test CASES 1000 SEED 5)
 hump_add_slow_run(NAME slow_bounce_screening TARGET plan_bounce_posture_property_test CASES 600 SEED 6)
+hump_add_slow_run(NAME slow_backend_agreement TARGET plan_backend_agreement_test CASES 500 SEED 7)
+# Random stress: 1000 scenarios, the whole pick → place → home task each (~1.5 h on one core).
+hump_add_slow_run(NAME slow_random_stress TARGET stress_random_plan_test CASES 1000 SEED 8)
+set_property(TEST slow_random_stress APPEND PROPERTY ENVIRONMENT "HUMP_STRESS_MOVEMENTS=3")
+set_tests_properties(slow_random_stress PROPERTIES TIMEOUT 21600)
+hump_add_slow_run(NAME slow_report_layout TARGET report_svg_plot_test CASES 20000 SEED 11)

@@ -2,3 +2,12 @@ add_executable(hump_cli)
 set_target_properties(hump_cli PROPERTIES OUTPUT_NAME hump)
 target_link_libraries(hump_cli PRIVATE hump::hump hump_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_sources(hump_cli PRIVATE main.cpp cmd_demo.cpp cmd_metrics.cpp cmd_plan.cpp cmd_robot.cpp robot_option.cpp)
+target_sources(hump_cli PRIVATE cmd_random.cpp)
+# `hump verify`: a result checked on the true geometry (docs/verify.md).
+target_sources(hump_cli PRIVATE cmd_verify.cpp)
+# `hump view`: the page bundle built by scripts/setup (viewer/dist); HUMP_VIEWER_DIST overrides it.
+target_sources(hump_cli PRIVATE cmd_view.cpp)
+target_compile_definitions(hump_cli PRIVATE HUMP_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")
+# `hump experiments`: reruns the paper's experiments from examples/ (docs/experiments.md).
+target_sources(hump_cli PRIVATE cmd_experiments.cpp)
+target_compile_definitions(hump_cli PRIVATE HUMP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

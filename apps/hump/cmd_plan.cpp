@@ -1,4 +1,5 @@
-// `hump plan SCENARIO -o RESULT.json [--csv DIR]`: plan a scenario's task and write the result.
+// `hump plan SCENARIO -o RESULT.json [--csv DIR] [--report DIR]`: plan a scenario's task and
+// write the result (and the report with figures, docs/experiments.md).
 // Exit 0 when every movement planned, 3 when some movement has no solution (the result is
 // still written, with the failure), 2 for invalid input.
 #include <iostream>
@@ -8,6 +9,7 @@
 #include "hump/io/result_json.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/planner.hpp"
+#include "hump/report/report.hpp"
 
 namespace hump::cli {
 
@@ -17,6 +19,7 @@ struct PlanArgs {
   std::string scenario;
   std::string output;
   std::string csv_dir;
+  std::string report_dir;
   bool quiet = false;
 };
 
@@ -25,6 +28,7 @@ int run_plan(const PlanArgs& args) {
   const Plan plan = plan_task(problem);
   if (!args.output.empty()) write_result_file(args.output, problem, plan);
   if (!args.csv_dir.empty()) write_result_csv(args.csv_dir, problem, plan);
+  if (!args.report_dir.empty()) write_report(args.report_dir, build_report(problem, plan));
   if (!args.quiet) {
     for (const MovementResult& m : plan.movements) {
       std::cout << m.name << " (" << to_string(m.type) << "): ";
@@ -49,6 +53,8 @@ Command add_plan_command(CLI::App& root) {
   sub->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   sub->add_option("-o,--output", args->output, "Result file (JSON, docs/result-format.md)");
   sub->add_option("--csv", args->csv_dir, "Also write per-movement CSV files into this folder");
+  sub->add_option("--report", args->report_dir,
+                  "Also write a report (index.html, SVG figures, result.json) into this folder");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return {sub, [args] { return run_plan(*args); }};
 }

@@ -19,5 +19,9 @@ Command add_metrics_command(CLI::App& root);
 Command add_demo_command(CLI::App& root);
 Command add_robot_command(CLI::App& root);
 Command add_plan_command(CLI::App& root);
+Command add_experiments_command(CLI::App& root);
+Command add_verify_command(CLI::App& root);
+Command add_random_command(CLI::App& root);
+Command add_view_command(CLI::App& root);
 
 }  // namespace hump::cli

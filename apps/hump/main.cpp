@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
       hump::cli::add_demo_command(app),
       hump::cli::add_robot_command(app),
       hump::cli::add_plan_command(app),
+      hump::cli::add_experiments_command(app),
+      hump::cli::add_verify_command(app),
+      hump::cli::add_random_command(app),
+      hump::cli::add_view_command(app),
   };
   try {
     app.parse(argc, argv);

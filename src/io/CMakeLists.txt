@@ -5,3 +5,5 @@ target_sources(hump PRIVATE atomic_file.cpp)
 target_sources(hump PRIVATE yaml_reader.cpp yaml_geometry.cpp robot_file.cpp scene_file.cpp)
 # Scenario files (robot + scene + task) and the plan writers (result JSON, CSV).
 target_sources(hump PRIVATE scenario_file.cpp result_json.cpp)
+# Reading a result document back into a Plan (hump verify).
+target_sources(hump PRIVATE result_reader.cpp)

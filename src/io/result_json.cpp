@@ -7,8 +7,12 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <variant>
 
 #include "hump/io/atomic_file.hpp"
+#include "hump/robot/collision.hpp"
+#include "hump/robot/kinematics.hpp"
 
 namespace hump {
 
@@ -152,6 +156,209 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
   return out;
 }
 
+// --- What the viewer draws: the robot model, the scene, the task (docs/result-format.md) ---
+
+Json point_json(const Eigen::Vector3d& p) { return Json::array({p.x(), p.y(), p.z()}); }
+
+// Position and rotation matrix (rows) of a pose: the exact numbers, no angle conversion.
+Json pose_json(const Eigen::Isometry3d& X) {
+  Json rotation = Json::array();
+  for (int r = 0; r < 3; ++r)
+    rotation.push_back(Json::array({X.linear()(r, 0), X.linear()(r, 1), X.linear()(r, 2)}));
+  Json out = Json::object();
+  out["position"] = point_json(X.translation());
+  out["rotation"] = rotation;
+  return out;
+}
+
+Json dh_json(const DhRow& row) {
+  Json out = Json::object();
+  out["alpha"] = row.alpha;
+  out["a"] = row.a;
+  out["d"] = row.d;
+  out["theta_offset"] = row.theta_offset;
+  return out;
+}
+
+Json hand_json(const BarrettHand& h) {
+  Json out = Json::object();
+  out["type"] = "barrett";
+  out["Aw"] = h.Aw;
+  out["A1"] = h.A1;
+  out["A2"] = h.A2;
+  out["A3"] = h.A3;
+  out["D3"] = h.D3;
+  out["phi2"] = h.phi2;
+  out["phi3"] = h.phi3;
+  out["max_aperture"] = h.max_aperture;
+  out["distal_coupling"] = h.distal_coupling;
+  out["r"] = Json::array({h.r[0], h.r[1], h.r[2]});
+  out["j"] = Json::array({h.j[0], h.j[1], h.j[2]});
+  return out;
+}
+
+Json frame_point_json(const FramePoint& p) {
+  Json out = Json::object();
+  out["frame"] = p.frame;
+  out["offset"] = point_json(p.offset_F);
+  return out;
+}
+
+Json model_json(const RobotModel& robot) {
+  const Kinematics kin(robot);
+  Json out = Json::object();
+  out["base"] = pose_json(robot.X_WB);
+  Json arm = Json::array();
+  for (const DhRow& row : robot.arm) arm.push_back(dh_json(row));
+  out["arm"] = arm;
+  out["hand"] = hand_json(robot.hand);
+  // The tree exactly as Kinematics evaluates it (arm rows, then four frames per finger).
+  Json frames = Json::array();
+  for (int f = 0; f < kin.frame_count(); ++f) {
+    const KinematicFrame& fr = kin.frame(f);
+    Json j = dh_json(fr.row);
+    j["parent"] = fr.parent;
+    j["joint"] = fr.joint;
+    j["coupling"] = fr.coupling;
+    frames.push_back(j);
+  }
+  out["frames"] = frames;
+  out["palm_frame"] = kin.palm_frame();
+  Json keys = Json::array();
+  for (int k = 0; k < kKeyPointCount; ++k) {
+    Json j = Json::object();
+    j["name"] = std::string(key_point_name(k));
+    j["frame"] = kin.key_frame(k);
+    keys.push_back(j);
+  }
+  out["key_points"] = keys;
+  out["q_min"] = vector_json(robot.q_min);
+  out["q_max"] = vector_json(robot.q_max);
+  out["home"] = vector_json(robot.home);
+
+  Json shapes = Json::object();
+  Json capsules = Json::array();
+  for (const CapsuleLink& c : robot.shapes.capsules) {
+    Json j = Json::object();
+    j["name"] = c.name;
+    j["from"] = std::string(key_point_name(c.point_a));
+    j["to"] = std::string(key_point_name(c.point_b));
+    j["frame_from"] = kin.key_frame(c.point_a);
+    j["frame_to"] = kin.key_frame(c.point_b);
+    j["start"] = c.start;
+    j["end"] = c.end;
+    j["radius"] = c.radius;
+    capsules.push_back(j);
+  }
+  shapes["capsules"] = capsules;
+  Json palm = Json::object();
+  palm["frame"] = kin.palm_frame();
+  palm["center"] = point_json(robot.shapes.palm.center_P);
+  palm["size"] = point_json(2.0 * robot.shapes.palm.half_extents);
+  shapes["palm_box"] = palm;
+  Json body = Json::array();
+  for (const BodyBox& b : robot.shapes.body) {
+    Json j = Json::object();
+    j["name"] = b.name;
+    j["pose"] = pose_json(b.X_WB);
+    j["size"] = point_json(2.0 * b.half_extents);
+    body.push_back(j);
+  }
+  shapes["body"] = body;
+  out["shapes"] = shapes;
+
+  Json spheres = Json::array();
+  for (const CollisionSphere& s : make_collision_spheres(robot, kin)) {
+    Json j = Json::object();
+    j["link"] = s.link;
+    j["a"] = frame_point_json(s.a);
+    j["b"] = frame_point_json(s.b);
+    j["u"] = s.u;
+    j["radius"] = s.radius;
+    spheres.push_back(j);
+  }
+  out["collision_spheres"] = spheres;
+  return out;
+}
+
+Json shape_json(const Shape& shape) {
+  Json out = Json::object();
+  out["type"] = shape_kind(shape);
+  if (const Box* b = std::get_if<Box>(&shape)) {
+    out["size"] = point_json(b->size);
+  } else if (const Cylinder* c = std::get_if<Cylinder>(&shape)) {
+    out["radius"] = c->radius;
+    out["height"] = c->height;
+  } else if (const Sphere* s = std::get_if<Sphere>(&shape)) {
+    out["radius"] = s->radius;
+  }
+  return out;
+}
+
+Json scene_json(const Problem& problem) {
+  Json out = Json::object();
+  Json objects = Json::array();
+  for (const Object& o : problem.scene.objects) {
+    Json j = Json::object();
+    j["name"] = o.name;
+    j["pose"] = pose_json(o.X_WO);
+    j["shape"] = shape_json(o.shape);
+    j["support"] = o.support;
+    objects.push_back(j);
+  }
+  out["objects"] = objects;
+  Json targets = Json::array();
+  for (const Target& t : problem.scene.targets) {
+    Json j = Json::object();
+    j["name"] = t.name;
+    j["pose"] = pose_json(t.X_WT);
+    targets.push_back(j);
+  }
+  out["targets"] = targets;
+  Json grasps = Json::array();
+  for (const auto& [object, g] : problem.grasps) {
+    Json j = Json::object();
+    j["object"] = object;
+    j["X_OG"] = pose_json(g.X_OG);
+    j["width"] = g.width ? Json(*g.width) : Json(nullptr);
+    grasps.push_back(j);
+  }
+  out["grasps"] = grasps;
+  return out;
+}
+
+Json linear_motion_json(const std::optional<LinearMotion>& m) {
+  if (!m) return nullptr;
+  Json out = Json::object();
+  out["direction"] = point_json(m->direction_T);
+  out["distance"] = m->distance;
+  return out;
+}
+
+Json optional_string(const std::string& s) { return s.empty() ? Json(nullptr) : Json(s); }
+
+Json optional_vector(const std::optional<Eigen::VectorXd>& v) {
+  return v ? vector_json(*v) : Json(nullptr);
+}
+
+Json task_json(const Problem& problem) {
+  Json out = Json::array();
+  for (const MovementSpec& m : problem.task) {
+    Json j = Json::object();
+    j["name"] = m.name;
+    j["type"] = to_string(m.type);
+    j["object"] = optional_string(m.object);
+    j["target"] = optional_string(m.target);
+    j["posture"] = optional_vector(m.posture);
+    j["hand"] = optional_vector(m.hand);
+    j["approach"] = linear_motion_json(m.approach);
+    j["retreat"] = linear_motion_json(m.retreat);
+    j["avoid_obstacles"] = m.avoid_obstacles;
+    out.push_back(j);
+  }
+  return out;
+}
+
 // --- CSV ---
 
 void put_number(std::string& out, double value) {
@@ -240,6 +447,10 @@ std::string result_to_json(const Problem& problem, const Plan& plan, const Resul
   Json movements = Json::array();
   for (const MovementResult& m : plan.movements) movements.push_back(movement_json(m, options));
   doc["movements"] = movements;
+  // What the viewer needs to draw the plan; after the planner's keys (additive to /1).
+  doc["model"] = model_json(problem.robot);
+  doc["scene"] = scene_json(problem);
+  doc["task"] = task_json(problem);
   // Replace rather than throw on a name that is not valid UTF-8: the plan must be written.
   return doc.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <numbers>
 #include <optional>
 
 #include "hump/io/robot_file.hpp"
@@ -350,6 +351,108 @@ void check_start_clear(const YamlNode& where, const std::string& what, const Eig
              "(the planner's sphere model, docs/collision-model.md)");
 }
 
+// --- objects inside the robot's body ---
+
+// A convex polytope for the separating-axis test: vertices, face normals, edge directions.
+struct Polytope {
+  std::vector<Eigen::Vector3d> vertices, normals, edges;
+};
+
+Polytope box_polytope(const Eigen::Isometry3d& X_WB, const Eigen::Vector3d& half) {
+  Polytope p;
+  for (int k = 0; k < 8; ++k)
+    p.vertices.push_back(X_WB * Eigen::Vector3d((k & 1 ? 1 : -1) * half.x(),
+                                                (k & 2 ? 1 : -1) * half.y(),
+                                                (k & 4 ? 1 : -1) * half.z()));
+  for (int i = 0; i < 3; ++i) p.normals.push_back(X_WB.linear().col(i));
+  p.edges = p.normals;
+  return p;
+}
+
+// The regular 32-sided prism inscribed in a cylinder: inside it, so an overlap of the prism
+// is an overlap of the cylinder (it misses only overlaps shallower than 0.5 % of the radius).
+Polytope prism_in_cylinder(const Eigen::Isometry3d& X_WC, double radius, double height) {
+  constexpr int kSides = 32;
+  Polytope p;
+  const Eigen::Vector3d axis = X_WC.linear().col(2);
+  p.normals.push_back(axis);
+  p.edges.push_back(axis);
+  for (int k = 0; k < kSides; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / kSides;
+    const double b = 2.0 * std::numbers::pi * (k + 0.5) / kSides;
+    for (double z : {-height / 2, height / 2})
+      p.vertices.push_back(X_WC * Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), z));
+    p.normals.push_back(X_WC.linear() * Eigen::Vector3d(std::cos(b), std::sin(b), 0.0));
+    p.edges.push_back(X_WC.linear() * Eigen::Vector3d(-std::sin(b), std::cos(b), 0.0));
+  }
+  return p;
+}
+
+// Separating-axis test: the polytopes share volume deeper than `tolerance` (m) along every
+// candidate axis (the face normals of both and the cross products of their edges).
+bool polytopes_overlap(const Polytope& a, const Polytope& b, double tolerance) {
+  const auto separated_along = [&](const Eigen::Vector3d& axis) {
+    double a_lo = 1e300, a_hi = -1e300, b_lo = 1e300, b_hi = -1e300;
+    for (const Eigen::Vector3d& v : a.vertices) {
+      a_lo = std::min(a_lo, axis.dot(v));
+      a_hi = std::max(a_hi, axis.dot(v));
+    }
+    for (const Eigen::Vector3d& v : b.vertices) {
+      b_lo = std::min(b_lo, axis.dot(v));
+      b_hi = std::max(b_hi, axis.dot(v));
+    }
+    return std::min(a_hi - b_lo, b_hi - a_lo) <= tolerance;
+  };
+  for (const auto* normals : {&a.normals, &b.normals})
+    for (const Eigen::Vector3d& n : *normals)
+      if (separated_along(n)) return false;
+  for (const Eigen::Vector3d& ea : a.edges)
+    for (const Eigen::Vector3d& eb : b.edges) {
+      const Eigen::Vector3d axis = ea.cross(eb);
+      if (axis.norm() > 1e-9 && separated_along(axis.normalized())) return false;
+    }
+  return true;
+}
+
+// Does an object share volume with a body box (touching allowed, 1 µm)?
+bool overlaps_body(const Object& object, const BodyBox& body) {
+  constexpr double kTouch = 1e-6;
+  const Polytope box = box_polytope(body.X_WB, body.half_extents);
+  if (const auto* sphere = std::get_if<Sphere>(&object.shape)) {
+    // Exact: the box's signed distance at the centre.
+    const Eigen::Vector3d p_B = body.X_WB.inverse() * object.X_WO.translation();
+    const Eigen::Vector3d outside = (p_B.cwiseAbs() - body.half_extents).cwiseMax(0.0);
+    const double inside = std::min((p_B.cwiseAbs() - body.half_extents).maxCoeff(), 0.0);
+    return outside.norm() + inside < sphere->radius - kTouch;
+  }
+  if (const auto* b = std::get_if<Box>(&object.shape))
+    return polytopes_overlap(box, box_polytope(object.X_WO, b->size / 2), kTouch);
+  const auto& c = std::get<Cylinder>(object.shape);
+  return polytopes_overlap(box, prism_in_cylinder(object.X_WO, c.radius, c.height), kTouch);
+}
+
+// No object may be inside the robot's body (the torso) at the start: no posture helps, and
+// the planner, which keeps the arm off both, would never notice. Located at the object's entry,
+// or at scene.file for an object of the scene file.
+void check_objects_clear_of_body(const YamlNode& root, const Problem& p) {
+  std::vector<YamlNode> inline_nodes;
+  if (const std::optional<YamlNode> objects = root.find("objects")) inline_nodes = objects->items("");
+  const std::size_t from_file = p.scene.objects.size() - inline_nodes.size();
+  for (std::size_t i = 0; i < p.scene.objects.size(); ++i) {
+    const Object& object = p.scene.objects[i];
+    for (const BodyBox& body : p.robot.shapes.body) {
+      if (!overlaps_body(object, body)) continue;
+      const YamlNode where = i >= from_file ? inline_nodes[i - from_file] : root.get("scene", "");
+      const Eigen::Vector3d c = body.X_WB.translation(), size = 2.0 * body.half_extents;
+      const auto len = [&](double v) { return where.in_file_units(v, Quantity::kLength); };
+      where.fail("found the object \"" + object.name + "\" overlapping the robot's body box \"" +
+                 body.name + "\" (centre [" + len(c.x()) + ", " + len(c.y()) + ", " + len(c.z()) +
+                 "], size [" + len(size.x()) + ", " + len(size.y()) + ", " + len(size.z()) +
+                 "]), expected every object outside the robot's body at the start");
+    }
+  }
+}
+
 // --- the task ---
 
 struct HeldObject {
@@ -539,6 +642,7 @@ Problem read_scenario(const YamlNode& root, const std::string& source,
   if (const std::optional<YamlNode> settings = root.find("settings"))
     p.settings = read_settings(*settings, p.robot);
 
+  check_objects_clear_of_body(root, p);
   if (const std::optional<YamlNode> start = root.find("start_posture")) {
     p.start_posture = read_posture(*start, p.robot);
     check_start_clear(*start, "a start posture", p.start_posture, p.robot, p.scene);

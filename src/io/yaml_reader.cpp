@@ -1,5 +1,6 @@
 #include "hump/io/yaml_reader.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 
 #include <algorithm>
@@ -131,6 +132,44 @@ struct DocumentStarts : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 
+// The first byte that is not YAML text (YAML streams are Unicode; yaml-cpp would pass such
+// bytes on into names and messages): a control character but tab, line feed and carriage
+// return, or a byte sequence that is not UTF-8. Empty when the text is clean.
+struct NotText {
+  std::size_t offset = 0;
+  std::string what;
+};
+std::optional<NotText> find_non_text(const std::string& text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  const auto hex = [](unsigned char c) {
+    char buf[8];
+    std::snprintf(buf, sizeof buf, "0x%02x", c);
+    return std::string(buf);
+  };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = byte(i);
+    if (c < 0x80) {
+      if (c == 0) return NotText{i, "a NUL byte"};
+      if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f)
+        return NotText{i, "the control character " + hex(c)};
+      ++i;
+      continue;
+    }
+    // UTF-8 (RFC 3629): lead byte, continuation bytes, no overlong forms or surrogates.
+    const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    bool ok = n > 0 && i + n <= text.size();
+    for (std::size_t k = 1; ok && k < n; ++k) ok = (byte(i + k) & 0xc0) == 0x80;
+    if (ok && n >= 3) {
+      const unsigned char c1 = byte(i + 1);
+      ok = !(c == 0xe0 && c1 < 0xa0) && !(c == 0xed && c1 > 0x9f) && !(c == 0xf0 && c1 < 0x90) &&
+           !(c == 0xf4 && c1 > 0x8f);
+    }
+    if (!ok) return NotText{i, "the byte " + hex(c) + ", which is not UTF-8"};
+    i += n;
+  }
+  return std::nullopt;
+}
+
 YAML::Mark mark_or(const YAML::Node& node, const YAML::Mark& fallback) {
   const YAML::Mark m = node.Mark();
   return m.is_null() ? fallback : m;
@@ -142,6 +181,9 @@ std::string closest_name(std::string_view word, const std::vector<std::string_vi
   std::string best;
   std::size_t best_distance = 3;  // suggest only distances 0..2
   for (std::string_view name : names) {
+    // Lengths 3 or more apart are 3 or more edits apart: skip (and never build a table the
+    // size of a hostile 16 MB key).
+    if (word.size() > name.size() + 2 || name.size() > word.size() + 2) continue;
     const std::size_t d = edit_distance(word, name);
     if (d < best_distance && 2 * d < std::max<std::size_t>(word.size(), 2)) {
       best_distance = d;
@@ -263,7 +305,8 @@ void YamlNode::check_keys(const std::vector<std::string_view>& allowed) const {
       key.fail("found " + key.found() + " as a field name, expected a plain field name");
     }
     const std::string& name = it->first.Scalar();
-    const YamlNode key(it->first, file_, child_path(name), key_mark, units_);
+    // The path shows a long key shortened, as the message does.
+    const YamlNode key(it->first, file_, child_path(shorten(name)), key_mark, units_);
     for (const auto& [other, other_line] : seen)
       if (other == name)
         key.fail("found the field a second time (first at line " + std::to_string(other_line) +
@@ -495,6 +538,21 @@ YamlDocument YamlDocument::from_string(const std::string& text, const std::strin
     throw InputError(display_name, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, "",
                      "found a YAML syntax error (" + what + "), expected well-formed YAML");
   };
+  // yaml-cpp's depth guard says only "bad file".
+  const auto too_deep = [&](const YAML::DeepRecursion& e) {
+    throw InputError(display_name, e.mark.line + 1, e.mark.column + 1, "",
+                     "found maps and sequences nested " + std::to_string(e.depth()) +
+                         " deep, expected a YAML document nested less deeply");
+  };
+  // Binary files and other non-text bytes, located (line and column count bytes).
+  if (const std::optional<NotText> bad = find_non_text(text)) {
+    const std::size_t nl = bad->offset == 0 ? std::string::npos : text.rfind('\n', bad->offset - 1);
+    const std::size_t column = nl == std::string::npos ? bad->offset : bad->offset - nl - 1;
+    const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad->offset), '\n');
+    throw InputError(display_name, static_cast<int>(line) + 1, static_cast<int>(column) + 1, "",
+                     "found " + bad->what + " (at byte " + std::to_string(bad->offset) +
+                         "), expected YAML text in UTF-8 (is this a binary file?)");
+  }
   // yaml-cpp 0.7's LoadAll loops forever, allocating, on a stray ',' outside a flow collection
   // (jbeder/yaml-cpp#1040, fixed upstream by #1319): probe the documents with a bounded number
   // of parser calls instead, then Load the first one.
@@ -512,6 +570,8 @@ YamlDocument YamlDocument::from_string(const std::string& text, const std::strin
             m, pos < text.size() ? "unexpected '" + text.substr(pos, 1) + "'" : "unexpected end");
       }
     }
+  } catch (const YAML::DeepRecursion& e) {
+    too_deep(e);
   } catch (const YAML::Exception& e) {
     syntax_error(e.mark, e.msg);
   }
@@ -523,6 +583,8 @@ YamlDocument YamlDocument::from_string(const std::string& text, const std::strin
   YAML::Node root;
   try {
     root = YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    too_deep(e);
   } catch (const YAML::Exception& e) {
     syntax_error(e.mark, e.msg);
   }

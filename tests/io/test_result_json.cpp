@@ -16,6 +16,7 @@
 #include "hump/io/result_json.hpp"
 #include "hump/metrics/measures.hpp"
 #include "hump/robot/aros.hpp"
+#include "hump/robot/collision.hpp"
 #include "hump/robot/kinematics.hpp"
 #include "hump/trajectory/timing.hpp"
 
@@ -324,6 +325,107 @@ TEST(ResultJson, NonFiniteNumbersAreNull) {
   const json doc = json::parse(result_to_json(f.problem, plan));
   EXPECT_TRUE(doc["movements"][0]["measures"]["sparc"].is_null());
   EXPECT_TRUE(doc["movements"][0]["measures"]["ldlj"].is_null());
+}
+
+Eigen::Isometry3d to_pose(const json& j) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    X.translation()[r] = j["position"][r].get<double>();
+    for (int c = 0; c < 3; ++c) X.linear()(r, c) = j["rotation"][r][c].get<double>();
+  }
+  return X;
+}
+
+TEST(ResultJson, ModelSceneAndTaskFollowTheMovements) {
+  Fixture f = make_fixture();
+  Problem& p = f.problem;
+  Object box{"table", Eigen::Isometry3d(Eigen::Translation3d(-0.7, 0.0, 0.85)),
+             Box{{0.9, 2.0, 0.1}}, true};
+  Object can{"can", Eigen::Isometry3d(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ())),
+             Cylinder{0.03, 0.12}, false};
+  Object ball{"ball", Eigen::Isometry3d::Identity(), Sphere{0.05}, false};
+  p.scene.objects = {box, can, ball};
+  p.scene.targets = {{"spot", Eigen::Isometry3d(Eigen::Translation3d(-0.5, 0.2, 1.0))}};
+  p.grasps = {{"can", GraspSpec{Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.01)), 0.06}}};
+  p.task[0].object = "can";
+  p.task[0].approach = LinearMotion{Eigen::Vector3d::UnitZ(), 0.1};
+  const std::string text = result_to_json(p, f.plan);
+  const json doc = json::parse(text);
+  // After the planner's keys, in this order.
+  EXPECT_LT(text.find("\n  \"movements\""), text.find("\n  \"model\""));
+  EXPECT_LT(text.find("\n  \"model\""), text.find("\n  \"scene\""));
+  EXPECT_LT(text.find("\n  \"scene\""), text.find("\n  \"task\""));
+
+  // The written tree is the one Kinematics evaluates: rebuilt from the document alone, it
+  // gives the same frame poses at a posture.
+  const json& model = doc["model"];
+  const Kinematics kin(p.robot);
+  ASSERT_EQ(model["frames"].size(), static_cast<std::size_t>(kin.frame_count()));
+  EXPECT_EQ(model["palm_frame"], kin.palm_frame());
+  EXPECT_EQ(model["arm"].size(), 7u);
+  EXPECT_EQ(model["hand"]["A2"].get<double>(), p.robot.hand.A2);
+  Eigen::VectorXd q = p.robot.home;
+  q.head(7) += Eigen::VectorXd::LinSpaced(7, -0.4, 0.5);
+  q.tail(4) += Eigen::Vector4d(0.2, 0.3, -0.1, 0.4);
+  KinematicsData data = kin.make_data();
+  kin.forward(q, data);
+  std::vector<Eigen::Isometry3d> X(model["frames"].size());
+  X[0] = to_pose(model["base"]);
+  for (std::size_t k = 1; k < X.size(); ++k) {
+    const json& fr = model["frames"][k];
+    const DhRow row{fr["alpha"], fr["a"], fr["d"], fr["theta_offset"]};
+    double theta = row.theta_offset;
+    if (fr["joint"].get<int>() >= 0)
+      theta += fr["coupling"].get<double>() * q[fr["joint"].get<int>()];
+    X[k] = X[fr["parent"].get<std::size_t>()] * dh_transform(row, theta);
+    EXPECT_LT((X[k].matrix() - data.X_WF[k].matrix()).cwiseAbs().maxCoeff(), 1e-14)
+        << "frame " << k;
+  }
+  ASSERT_EQ(model["key_points"].size(), static_cast<std::size_t>(kKeyPointCount));
+  EXPECT_EQ(model["key_points"][kElbow]["name"], "elbow");
+  EXPECT_EQ(model["key_points"][kElbow]["frame"], kin.key_frame(kElbow));
+
+  // Link shapes and spheres, as the planner has them.
+  const json& capsules = model["shapes"]["capsules"];
+  ASSERT_EQ(capsules.size(), p.robot.shapes.capsules.size());
+  const CapsuleLink& c0 = p.robot.shapes.capsules[0];
+  EXPECT_EQ(capsules[0]["name"], c0.name);
+  EXPECT_EQ(capsules[0]["frame_from"], kin.key_frame(c0.point_a));
+  EXPECT_EQ(capsules[0]["radius"].get<double>(), c0.radius);
+  EXPECT_EQ(model["shapes"]["palm_box"]["size"][2].get<double>(),
+            2 * p.robot.shapes.palm.half_extents.z());
+  EXPECT_EQ(model["shapes"]["body"][0]["name"], "torso");
+  const std::vector<CollisionSphere> spheres = make_collision_spheres(p.robot, kin);
+  ASSERT_EQ(model["collision_spheres"].size(), spheres.size());
+  const CollisionSphere& last = spheres.back();
+  const json& s = model["collision_spheres"].back();
+  EXPECT_EQ(s["link"], last.link);
+  EXPECT_EQ(s["a"]["frame"], last.a.frame);
+  EXPECT_EQ(s["a"]["offset"][0].get<double>(), last.a.offset_F.x());
+  EXPECT_EQ(s["radius"].get<double>(), last.radius);
+  expect_vector(model["q_max"], p.robot.q_max, "q_max");
+
+  // Scene: shapes with their sizes, exact poses; targets and grasps.
+  const json& objects = doc["scene"]["objects"];
+  ASSERT_EQ(objects.size(), 3u);
+  EXPECT_EQ(objects[0]["shape"], json::parse(R"({"type": "box", "size": [0.9, 2.0, 0.1]})"));
+  EXPECT_TRUE(objects[0]["support"].get<bool>());
+  EXPECT_EQ(objects[1]["shape"],
+            json::parse(R"({"type": "cylinder", "radius": 0.03, "height": 0.12})"));
+  EXPECT_EQ(objects[2]["shape"], json::parse(R"({"type": "sphere", "radius": 0.05})"));
+  EXPECT_EQ(to_pose(objects[1]["pose"]).matrix(), can.X_WO.matrix());
+  EXPECT_EQ(doc["scene"]["targets"][0]["name"], "spot");
+  EXPECT_EQ(doc["scene"]["grasps"][0]["object"], "can");
+  EXPECT_EQ(doc["scene"]["grasps"][0]["width"].get<double>(), 0.06);
+
+  // Task: one entry per movement of the scenario, nulls where a field does not apply.
+  ASSERT_EQ(doc["task"].size(), 2u);
+  EXPECT_EQ(doc["task"][0]["type"], "pick");
+  EXPECT_EQ(doc["task"][0]["object"], "can");
+  EXPECT_TRUE(doc["task"][0]["target"].is_null());
+  EXPECT_EQ(doc["task"][0]["approach"]["distance"].get<double>(), 0.1);
+  EXPECT_TRUE(doc["task"][0]["retreat"].is_null());
+  EXPECT_TRUE(doc["task"][1]["posture"].is_null());
 }
 
 class ResultFiles : public ::testing::Test {

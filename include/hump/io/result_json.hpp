@@ -1,5 +1,7 @@
 // Writing plans: the result document of `hump plan -o RESULT.json` (schema "hump.result/1",
-// every key in docs/result-format.md) and the per-movement CSV files of `--csv DIR`.
+// every key in docs/result-format.md) and the per-movement CSV files of `--csv DIR`. Besides
+// the plan, the document carries what a viewer needs to draw it (`model`: kinematic tree, link
+// shapes, collision spheres; `scene`; `task`), all taken from the Problem.
 // Deterministic: the same problem and plan give the same bytes, except the wall-clock
 // `solve_ms` fields (which ResultOptions::wall_clock = false writes as 0).
 #pragma once

@@ -43,9 +43,15 @@ struct PlannerSettings {
   double grip_width_ratio = 1.2;
   /// Dense check after planning: samples per planner step (≥ 10).
   int dense_check_factor = 10;
-  /// IPOPT settings per NLP kind (the original: tol 1e-6 / 1e-3, acceptable 1e-3 / 1e-2).
-  SolverOptions target_solver = {.tolerance = 1e-6, .acceptable_tolerance = 1e-3};
-  SolverOptions bounce_solver = {.tolerance = 1e-3, .acceptable_tolerance = 1e-2};
+  /// Solver settings per NLP kind (the original's IPOPT: tol 1e-6 / 1e-3, acceptable 1e-3 /
+  /// 1e-2). Target postures use the dense backend (agrees with IPOPT on 500 seeded poses,
+  /// 285× faster); bounce postures stay on IPOPT: the dense backend's answers sit exactly on
+  /// the clearance floor and fail the dense check between samples more often
+  /// (docs/performance.md).
+  SolverOptions target_solver = {.backend = SolverBackend::kDense, .tolerance = 1e-6,
+                                 .acceptable_tolerance = 1e-3};
+  SolverOptions bounce_solver = {.backend = SolverBackend::kIpopt, .tolerance = 1e-3,
+                                 .acceptable_tolerance = 1e-2};
 };
 
 }  // namespace hump

@@ -1,0 +1,103 @@
+// `hump experiments --out DIR [--only NAME]...`: reruns the paper's experiments (the scenario
+// files of examples/, report/paper_results.hpp), writes one report folder per experiment and
+// DIR/index.html linking them, with our numbers beside the paper's (docs/experiments.md).
+// Exit 0 when every experiment that should plan did (the avoidance-off configurations of the
+// obstacle study may fail: that is their outcome), 3 otherwise, 2 for invalid input.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "hump/io/atomic_file.hpp"
+#include "hump/io/input_error.hpp"
+#include "hump/io/scenario_file.hpp"
+#include "hump/plan/planner.hpp"
+#include "hump/report/report.hpp"
+
+namespace hump::cli {
+
+namespace {
+
+struct ExperimentsArgs {
+  std::string out;
+  std::vector<std::string> only;
+  std::string examples = HUMP_EXAMPLES_DIR;
+  bool no_wall_clock = false;
+  bool quiet = false;
+};
+
+bool selected(const PaperExperiment& e, const std::vector<std::string>& only) {
+  if (only.empty()) return true;
+  for (const std::string& n : only)
+    if (n == e.name || n == e.group) return true;
+  return false;
+}
+
+int run_experiments(const ExperimentsArgs& args) {
+  namespace fs = std::filesystem;
+  // Never overwrite an index page that is not ours.
+  const fs::path index = fs::path(args.out) / "index.html";
+  if (fs::exists(index)) {
+    std::ifstream in(index);
+    std::string head(4096, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    if (head.find("content=\"hump experiments\"") == std::string::npos) {
+      std::cerr << "error: not replacing " << index.string()
+                << ": it was not written by hump experiments; name a new or empty folder\n";
+      return kExitFailure;
+    }
+  }
+  std::vector<ExperimentSummary> rows;
+  bool all_expected = true;
+  for (const PaperExperiment& e : paper_experiments()) {
+    if (!selected(e, args.only)) continue;
+    const std::string scenario = (fs::path(args.examples) / e.scenario).string();
+    const Problem problem = read_scenario_file(scenario);
+    const Plan plan = plan_task(problem);
+    ReportOptions options;
+    options.paper = &e;
+    options.wall_clock = !args.no_wall_clock;
+    const Report report = build_report(problem, plan, options);
+    write_report((fs::path(args.out) / e.name).string(), report);
+    rows.push_back(summarize(e, e.name, plan, report));
+    if (e.expect_plan && !plan.ok()) all_expected = false;
+    if (!args.quiet) {
+      std::cout << e.name << ": " << (plan.ok() ? "planned" : "not planned");
+      for (const MovementResult& m : plan.movements)
+        if (!m.ok)
+          std::cout << " (" << m.name << " failed in " << m.failure_phase << ": "
+                    << m.failure_reason << ")";
+      std::cout << ", " << static_cast<long>(plan.solve_ms) << " ms\n";
+    }
+  }
+  write_file_atomically(index.string(), experiments_index_html(rows, !args.no_wall_clock));
+  if (!args.quiet) std::cout << "wrote " << index.string() << "\n";
+  return all_expected ? kExitOk : kExitNoSolution;
+}
+
+}  // namespace
+
+Command add_experiments_command(CLI::App& root) {
+  auto args = std::make_shared<ExperimentsArgs>();
+  CLI::App* sub = root.add_subcommand(
+      "experiments", "Rerun the paper's experiments and write their reports (docs/experiments.md)");
+  sub->add_option("--out", args->out,
+                  "Folder for the index page and one report folder per experiment")
+      ->required();
+  std::vector<std::string> names{"results", "obstacle_study"};
+  for (const PaperExperiment& e : paper_experiments()) names.push_back(e.name);
+  sub->add_option("--only", args->only,
+                  "Run only this experiment (e.g. toy_vehicle, T2O4TY) or group (results, "
+                  "obstacle_study); repeatable")
+      ->check(CLI::IsMember(names));
+  sub->add_option("--examples", args->examples, "The examples folder with scenarios/ and scenes/")
+      ->check(CLI::ExistingDirectory);
+  sub->add_flag("--no-wall-clock", args->no_wall_clock,
+                "Leave solve times and the machine out (reproducible pages)");
+  sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  return {sub, [args] { return run_experiments(*args); }};
+}
+
+}  // namespace hump::cli

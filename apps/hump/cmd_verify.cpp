@@ -1,0 +1,74 @@
+// `hump verify SCENARIO RESULT.json [--json OUT.json] [-q]`: check a planned result against its
+// scenario on the true geometry (docs/verify.md). Exit 0 when clean, 4 when something is
+// violated, 2 when an input is invalid or the result does not belong to the scenario.
+#include <cmath>
+#include <iostream>
+
+#include "commands.hpp"
+#include "hump/io/atomic_file.hpp"
+#include "hump/io/input_error.hpp"
+#include "hump/io/result_reader.hpp"
+#include "hump/io/scenario_file.hpp"
+#include "hump/verify/verify.hpp"
+
+namespace hump::cli {
+
+namespace {
+
+struct VerifyArgs {
+  std::string scenario;
+  std::string result;
+  std::string json;
+  bool quiet = false;
+};
+
+// The result must be the scenario's: same robot, posture size, start posture and task.
+void check_belongs(const Problem& problem, const ResultDocument& doc, const std::string& file) {
+  if (doc.robot != problem.robot.name)
+    throw InputError(file, 0, 0, "robot",
+                     "found \"" + doc.robot + "\", expected the scenario's robot \"" +
+                         problem.robot.name + "\"");
+  if (doc.dof != problem.robot.dof() || doc.arm_dof != problem.robot.arm_dof())
+    throw InputError(file, 0, 0, "dof",
+                     "found " + std::to_string(doc.dof) + " joints (" + std::to_string(doc.arm_dof) +
+                         " arm), expected the robot's " + std::to_string(problem.robot.dof()) +
+                         " (" + std::to_string(problem.robot.arm_dof()) + ")");
+  for (Eigen::Index k = 0; k < doc.start_posture.size(); ++k)
+    if (std::abs(doc.start_posture[k] - problem.start_posture[k]) > 1e-9)
+      throw InputError(file, 0, 0, "start_posture[" + std::to_string(k) + "]",
+                       "found " + std::to_string(doc.start_posture[k]) +
+                           " rad, expected the scenario's " +
+                           std::to_string(problem.start_posture[k]) + " rad");
+  if (const auto mismatch = find_plan_mismatch(problem, doc.plan))
+    throw InputError(file, 0, 0, mismatch->field, mismatch->message);
+}
+
+int run_verify(const VerifyArgs& args) {
+  const Problem problem = read_scenario_file(args.scenario);
+  const ResultDocument doc = read_result_file(args.result);
+  check_belongs(problem, doc, args.result);
+  const VerifyReport report = verify_plan(problem, doc.plan);
+  if (!args.json.empty()) write_file_atomically(args.json, verify_to_json(report));
+  if (!args.quiet) {
+    std::cout << verify_summary(report);
+  } else {
+    for (const std::string& v : report.violations()) std::cout << v << "\n";
+  }
+  return report.clean() ? kExitOk : kExitViolation;
+}
+
+}  // namespace
+
+Command add_verify_command(CLI::App& root) {
+  auto args = std::make_shared<VerifyArgs>();
+  CLI::App* sub = root.add_subcommand(
+      "verify", "Check a result on the true geometry: collisions, limits, jumps, poses (docs/verify.md)");
+  sub->add_option("scenario", args->scenario, "Scenario file the result was planned from (YAML)")
+      ->required();
+  sub->add_option("result", args->result, "Result file of `hump plan -o` (JSON)")->required();
+  sub->add_option("--json", args->json, "Also write the report as JSON (hump.verify/1)");
+  sub->add_flag("-q,--quiet", args->quiet, "Print only the violations, one per line");
+  return {sub, [args] { return run_verify(*args); }};
+}
+
+}  // namespace hump::cli

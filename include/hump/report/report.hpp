@@ -1,0 +1,127 @@
+// The report of a plan: a static HTML page (no scripts, no network) with SVG figures of the
+// hand path — position (x, y, z) and speed against time for the whole task and for each
+// movement, phases shaded and stops marked; for every pick followed by a place (the obstacle
+// study's analysed stretch) the transport and lift/descend speed components and the hand
+// torsion — and a table of measures per movement beside the paper's published values.
+// `hump plan SCENARIO --report DIR` and `hump experiments` write it; docs/experiments.md.
+//
+// The figures sample the closed forms densely (report/hand_samples.hpp), not the planner's
+// coarse samples. The report lives in its own module rather than in io (DESIGN.md put
+// "report/figures" there): it needs the planner's result types and the metrics, and io is the
+// layer that reads the planner's input.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "hump/metrics/measures.hpp"
+#include "hump/plan/plan_result.hpp"
+#include "hump/plan/problem.hpp"
+#include "hump/report/paper_results.hpp"
+#include "hump/report/svg_plot.hpp"
+
+namespace hump {
+
+struct ReportOptions {
+  /// Page heading; empty: the scenario file's first comment line, else its file name.
+  std::string title;
+  /// Published values shown beside ours; nullptr: looked up by the scenario's file name
+  /// (find_paper_experiment_for), which may find none.
+  const PaperExperiment* paper = nullptr;
+  /// Samples per second of the dense hand path (Hz, ≥ 10).
+  double sample_rate_hz = 1000.0;
+  /// Write the measured solve times; false writes none (for byte-for-byte comparisons).
+  bool wall_clock = true;
+};
+
+/// One figure: the file it is written to (inside the report folder), its caption, the plot.
+struct ReportFigure {
+  std::string file;
+  std::string caption;
+  Plot plot;
+};
+
+/// The obstacle study's analysis of one pick → place pair: the pick's retreat and the place's
+/// transport and approach (paper, "Naturalistic obstacles-avoidance"; eqs. 39–41).
+struct AvoidanceAnalysis {
+  std::string pick, place;  ///< movement names
+  Measures measures;        ///< of the whole stretch (NJS with L = path and L = chord, …)
+  double peak_transport_rate = 0.0;  ///< max |ẋ| (m/s), along the start→goal line
+  double peak_lift_rate = 0.0;       ///< max |l̇| (m/s), the lift/descend component
+  double max_lift = 0.0;             ///< max l (m): farthest from the start→goal line
+  int tangential_nmu = 0;            ///< NMU (10 % rule) of the tangential speed (eq. 41)
+  /// Median |torsion| (1/m) over the middle 80 % (by time) of the place's transport; samples
+  /// where the torsion is undefined (straight motion) are left out, and 0 when all are.
+  double median_abs_torsion = 0.0;
+  /// Another view of planarity, over the same window: the RMS and the largest distance (m)
+  /// of the hand from the plane fitted to it (least squares).
+  double plane_rms = 0.0;
+  double plane_max = 0.0;
+  double transport_start = 0.0, transport_end = 0.0;  ///< s, task clock
+  bool bounce_used = false;  ///< the place's transport needed the back-and-forth movement
+};
+
+/// Everything a report folder holds, before it is written.
+struct Report {
+  std::string html;                   ///< index.html
+  std::vector<ReportFigure> figures;  ///< each written as figure.file
+  std::vector<AvoidanceAnalysis> avoidance;
+  std::string result_json;  ///< result.json (io/result_json.hpp)
+};
+
+/// The analysis of the pick `movement` and the place after it; throws std::invalid_argument
+/// when they are not a planned pick with a retreat followed by a planned place.
+AvoidanceAnalysis analyse_avoidance(const RobotModel& robot, const Plan& plan, int movement,
+                                    double sample_rate_hz = 1000.0);
+
+/// Builds the page, the figures and the analyses of a plan (failed movements are listed with
+/// their reason and have no figures).
+Report build_report(const Problem& problem, const Plan& plan, const ReportOptions& options = {});
+
+/// Writes the report into folder `dir`: index.html, every figure, result.json. All files or
+/// none: they are written into a fresh folder beside `dir`, which then replaces `dir` (an
+/// existing `dir` is replaced as a whole). Throws std::runtime_error naming the path when
+/// something cannot be written; `dir` is then left as it was.
+void write_report(const std::string& dir, const Report& report);
+
+/// Writes a set of files (relative path → content) as the folder `dir`, with the same
+/// all-or-none rule as write_report.
+void write_folder_atomically(const std::string& dir,
+                             const std::vector<std::pair<std::string, std::string>>& files);
+
+/// A movement's outcome in the experiments index.
+struct MovementSummary {
+  std::string name;
+  MovementType type = MovementType::kMove;
+  bool ok = false;
+  std::string failure;  ///< "transport (bounce posture): reason" when !ok
+  Measures measures;    ///< the paper's convention: without the movement's retreat
+  Measures measures_all_phases;
+  double solve_ms = 0.0;
+};
+
+/// The row of the experiments index page for one experiment.
+struct ExperimentSummary {
+  const PaperExperiment* experiment = nullptr;
+  std::string folder;    ///< report folder, relative to the index page
+  bool planned = false;  ///< every movement planned
+  std::vector<MovementSummary> movements;
+  double solve_ms = 0.0;
+  /// Obstacle study: the analysis of the pick → place stretch, when both planned.
+  std::optional<AvoidanceAnalysis> avoidance;
+};
+
+/// The summary of a plan for the index.
+ExperimentSummary summarize(const PaperExperiment& experiment, const std::string& folder,
+                            const Plan& plan, const Report& report);
+
+/// The experiments' index page: one row per experiment with a link to its report, our
+/// numbers beside the paper's, and the machine it ran on.
+std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock);
+
+/// "AMD EPYC (2 cores)" from /proc/cpuinfo, or "unknown machine".
+std::string machine_description();
+
+}  // namespace hump

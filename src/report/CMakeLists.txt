@@ -1,0 +1,7 @@
+target_sources(hump PRIVATE
+  hand_samples.cpp
+  paper_results.cpp
+  report.cpp
+  report_figures.cpp
+  report_write.cpp
+  svg_plot.cpp)

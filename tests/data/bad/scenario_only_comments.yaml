@@ -1,0 +1,2 @@
+# Scenario file with nothing but comments.
+# task: [a commented-out task]

@@ -1,0 +1,298 @@
+// The paper's findings, as tests on our reruns of its experiments (docs/experiments.md).
+// Each test states its tolerance; none is tuned to our output. Where the planner disagrees
+// with the paper the test fails and docs/experiments.md says why.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include "hump/io/scenario_file.hpp"
+#include "hump/metrics/measures.hpp"
+#include "hump/plan/hand_posture.hpp"
+#include "hump/plan/planner.hpp"
+#include "hump/report/hand_samples.hpp"
+#include "hump/report/paper_results.hpp"
+#include "hump/report/report.hpp"
+#include "hump/robot/kinematics.hpp"
+#include "hump/verify/verify.hpp"
+
+namespace hump {
+namespace {
+
+// Findings where our planner disagrees with the paper today, each with its cause
+// (docs/experiments.md, "Where we disagree"). The default run skips them and says why; the
+// `experiments_disagreements_test` binary (label `disagreement`: `ctest -L disagreement`) is
+// built with HUMP_RUN_DISAGREEMENTS and runs them for real, so they fail there until fixed.
+#ifdef HUMP_RUN_DISAGREEMENTS
+#define KNOWN_DISAGREEMENT(cause) (void)0
+#else
+#define KNOWN_DISAGREEMENT(cause) GTEST_SKIP() << "known disagreement with the paper: " << cause
+#endif
+
+constexpr const char* kRetreatHandOff =
+    "the retreat (29) hands over at full speed into a long transport, whose (22) boundary terms "
+    "ω₀T and ½α₀T² carry the joint on past its target; the hand swings back towards the body "
+    "and the transport needs a large bounce (docs/planner.md, Hand-offs)";
+
+std::string examples(const std::string& rel) {
+  return std::string(HUMP_SOURCE_DIR) + "/examples/" + rel;
+}
+
+Problem read_experiment(const std::string& name) {
+  const PaperExperiment* e = find_paper_experiment(name);
+  if (e == nullptr) throw std::runtime_error("no experiment " + name);
+  return read_scenario_file(examples(e->scenario));
+}
+
+const MovementResult& movement(const Plan& plan, const std::string& name) {
+  for (const MovementResult& m : plan.movements)
+    if (m.name == name) return m;
+  throw std::runtime_error("no movement " + name);
+}
+
+std::string failures(const Plan& plan) {
+  std::string s;
+  for (const MovementResult& m : plan.movements)
+    if (!m.ok)
+      s += m.name + " failed in " + m.failure_phase + " (" + m.failure_nlp +
+           "): " + m.failure_reason;
+  return s;
+}
+
+// ---- The scenario files -----------------------------------------------------------------
+
+// Every experiment's scenario reads, starts with its one-line description, and the sixteen
+// obstacle-study files hold what their label says (reference/experiments.md §1).
+TEST(ExperimentFiles, ScenariosMatchTheirLabels) {
+  int obstacle_files = 0;
+  for (const PaperExperiment& e : paper_experiments()) {
+    SCOPED_TRACE(e.name);
+    std::ifstream in(examples(e.scenario));
+    std::string first;
+    ASSERT_TRUE(std::getline(in, first)) << e.scenario;
+    EXPECT_EQ(first.rfind("# ", 0), 0u) << "first line describes the scenario: " << first;
+    const Problem p = read_scenario_file(examples(e.scenario));
+    const auto config = parse_obstacle_label(e.name);
+    if (!config) continue;
+    ++obstacle_files;
+    EXPECT_NE(first.find(e.name), std::string::npos);
+    const Object* o = p.scene.find_object("obstacle");
+    ASSERT_NE(o, nullptr);
+    const auto* cyl = std::get_if<Cylinder>(&o->shape);
+    ASSERT_NE(cyl, nullptr);
+    const double y[] = {0.060, 0.140, 0.135, 0.215};
+    EXPECT_NEAR(o->X_WO.translation().x(), -0.410, 1e-12);
+    EXPECT_NEAR(o->X_WO.translation().y(), y[config->obstacle - 1], 1e-12);
+    EXPECT_NEAR(o->X_WO.translation().z(), config->tall ? 1.042 : 0.971, 1e-12);
+    EXPECT_NEAR(cyl->radius, 0.040, 1e-12);
+    EXPECT_NEAR(cyl->height, config->tall ? 0.280 : 0.140, 1e-12);
+    ASSERT_EQ(p.task.size(), 2u);
+    EXPECT_EQ(p.task[1].type, MovementType::kPlace);
+    EXPECT_EQ(p.task[1].target, config->target == 1 ? "T1" : "T2");
+    EXPECT_EQ(p.task[1].avoid_obstacles, config->avoidance);
+    EXPECT_EQ(e.expect_plan, config->avoidance);
+  }
+  EXPECT_EQ(obstacle_files, 16);
+}
+
+// ---- Obstacle-free move (Figure 6) ------------------------------------------------------
+
+// Paper: NJS 24.8, NMU 1. A minimum-jerk straight line has NJS √360 = 18.97, so [18.9, 30]
+// admits a smooth single stroke with a little curvature and nothing jerkier; both L
+// conventions are held to it.
+TEST(Findings, ObstacleFreeMoveIsOneSmoothStroke) {
+  const Problem problem = read_experiment("move_free");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << failures(plan);
+  const Measures& m = plan.movements[0].measures;
+  EXPECT_GE(m.njs, 18.9);
+  EXPECT_LE(m.njs, 30.0);
+  EXPECT_GE(m.njs_chord, 18.9);
+  EXPECT_LE(m.njs_chord, 30.0);
+  EXPECT_EQ(m.nmu, 1);
+}
+
+// ---- Toy vehicle and drink: every movement plans, NMU 1 for pick, place and move ----------
+
+// Paper Figures 9–11: pick, place and move each have one movement unit (NMU exact; the
+// paper's convention: a movement's retreat belongs to the next movement).
+TEST(Findings, ToyVehicleMovementsPlanWithOneMovementUnitEach) {
+  const Problem problem = read_experiment("toy_vehicle");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << failures(plan);
+  ASSERT_EQ(plan.movements.size(), 3u);
+  for (const MovementResult& m : plan.movements) EXPECT_EQ(m.measures.nmu, 1) << m.name;
+}
+
+// Paper Figures 15–21: pick, place 1, place 2 and the move have one unit (the move "with the
+// previous retreat", Figure 21); pour and post-pour have two in the paper: ours are recorded.
+TEST(Findings, DrinkMovementsPlanWithOneMovementUnitForPickPlaceAndMove) {
+  KNOWN_DISAGREEMENT("place_1 and place_2 have NMU 2: both need a bounce posture after the "
+                     "retreat hand-off; " << kRetreatHandOff);
+  const Problem problem = read_experiment("drink_serving");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << failures(plan);
+  ASSERT_EQ(plan.movements.size(), 6u);
+  for (const char* name : {"pick", "place_1", "place_2", "move"})
+    EXPECT_EQ(movement(plan, name).measures.nmu, 1) << name << " (paper: 1)";
+  for (const char* name : {"pour", "post_pour"}) {
+    const int nmu = movement(plan, name).measures.nmu;
+    RecordProperty(std::string(name) + "_nmu", nmu);
+    std::cout << "[ info ] " << name << ": NMU " << nmu << " (paper: 2)\n";
+  }
+  // The retreat of place 2 and the move together: one unit (Figure 21).
+  const int place2 = 4;
+  std::vector<PhaseRef> refs{{place2, static_cast<int>(plan.movements[place2].phases.size()) - 1}};
+  ASSERT_EQ(plan.movements[place2].phases.back().name, "retreat");
+  for (const PhaseRef& r : movement_phases(plan, 5)) refs.push_back(r);
+  const HandSamples s = sample_hand(problem.robot, plan, refs);
+  EXPECT_EQ(nmu(s.path()), 1) << "place_2's retreat + move (paper Figure 21: 1)";
+}
+
+// The drink's pouring poses (reference/experiments.md §3): after place 1 the bottle's axis
+// point (palm + dFH·z_H) is at the published pouring position with z_H = (−0.73, −0.69, 0);
+// after the pour its top points along the published x_H = (0, −0.78, −0.63), the axis point
+// at the published (−511, 231) and 25 mm above the published 1127 mm (docs/experiments.md).
+// Tolerances from what the planner promises: the palm within position_tolerance (1 mm) and
+// ‖Δx_H‖² + ‖Δz_H‖² ≤ orientation_tolerance (0.001), so each axis within √0.001 rad (1.8°),
+// which moves the axis point dFH·√0.001 ≈ 3 mm; plus 0.01 mm for the file's rounding.
+TEST(Findings, DrinkBottleReachesThePublishedPouringPoses) {
+  const Problem problem = read_experiment("drink_serving");
+  const Plan plan = plan_task(problem);
+  ASSERT_GE(plan.movements.size(), 3u);
+  ASSERT_TRUE(plan.movements[2].ok) << failures(plan);
+  const double dfh = plan_power_grasp(problem.robot, 0.0922, problem.settings).palm_distance;
+  const Kinematics kin(problem.robot);
+  KinematicsData d = kin.make_data();
+  auto expect_pose = [&](const MovementResult& m, const Eigen::Vector3d& axis_point,
+                         const Eigen::Vector3d& axis, int column) {
+    kin.forward(m.phases.back().trajectory.end_state().q, d);
+    const Eigen::Isometry3d& X = d.X_WF[kin.palm_frame()];
+    const Eigen::Vector3d p = X.translation() + dfh * X.linear().col(2);
+    const double axis_tol = std::sqrt(problem.settings.orientation_tolerance);
+    EXPECT_LT((p - axis_point).norm(), problem.settings.position_tolerance + dfh * axis_tol + 1e-5)
+        << m.name << ": " << p.transpose();
+    const double angle =
+        std::acos(std::clamp(X.linear().col(column).dot(axis.normalized()), -1.0, 1.0));
+    EXPECT_LT(angle, axis_tol + 1e-3) << m.name << ": axis " << X.linear().col(column).transpose();
+  };
+  expect_pose(plan.movements[1], {-0.501, 0.250, 1.078}, {-0.73, -0.69, 0.0}, 2);
+  expect_pose(plan.movements[2], {-0.511, 0.231, 1.152}, {0.0, -0.78, -0.63}, 0);
+}
+
+// ---- Naturalistic obstacle avoidance (Table 11, Figures 24–31) ---------------------------
+
+bool collides_with(const VerifyReport& v, const std::string& movement, const std::string& phase,
+                   const std::string& obstacle, double* distance) {
+  for (const MovementReport& m : v.movements)
+    if (m.name == movement)
+      for (const PhaseReport& p : m.phases)
+        if (p.name == phase)
+          for (const ObstacleDistance& d : p.distances)
+            if (d.obstacle == obstacle && d.violation) {
+              if (distance) *distance = d.distance;
+              return true;
+            }
+  return false;
+}
+
+// Paper Figures 25–26: without avoidance the hand collides with the tall obstacle at O4.
+// (1) The planner, avoidance off, refuses the place and names the obstacle. (2) The direct
+// movement itself, checked independently on the true shapes (verify_plan, FCL): planned
+// without the obstacle (avoidance off, so it stays direct) and verified with it.
+TEST(Findings, T2O4TNCollidesWithTheObstacle) {
+  KNOWN_DISAGREEMENT("the direct place transport hits the torso (112 mm short), not the "
+                     "obstacle; " << kRetreatHandOff);
+  const Problem problem = read_experiment("T2O4TN");
+  const Plan plan = plan_task(problem);
+  ASSERT_EQ(plan.movements.size(), 2u);
+  const MovementResult& place = plan.movements[1];
+  EXPECT_FALSE(place.ok);
+  EXPECT_EQ(place.failure_phase, "transport");
+  EXPECT_NE(place.failure_reason.find("/ obstacle"), std::string::npos)
+      << "the colliding pair should be the obstacle: " << place.failure_reason;
+
+  Problem free = problem;
+  std::erase_if(free.scene.objects, [](const Object& o) { return o.name == "obstacle"; });
+  const Plan direct = plan_task(free);
+  ASSERT_TRUE(direct.ok()) << "the direct movement without the obstacle: " << failures(direct);
+  for (const PhaseResult& ph : direct.movements[1].phases) EXPECT_FALSE(ph.bounce_used);
+  const VerifyReport v = verify_plan(problem, direct);
+  double distance = 0.0;
+  EXPECT_TRUE(collides_with(v, "place", "transport", "obstacle", &distance)) << verify_summary(v);
+  std::cout << "[ info ] T2O4TN direct movement vs obstacle: " << distance * 1000 << " mm\n";
+}
+
+class AvoidanceOn : public ::testing::TestWithParam<std::string> {};
+
+// Every configuration with avoidance on plans and is collision-free on the true shapes
+// (verify_plan: FCL, 1 ms resampling, any overlap counts; intended grasp and support
+// contacts are not collisions).
+TEST_P(AvoidanceOn, PlansCollisionFree) {
+  if (GetParam() == "T1O2TY")
+    KNOWN_DISAGREEMENT("the target posture 100 mm above T1 beside the tall obstacle is not "
+                       "found (local solve: f3_proximal / obstacle); T1O2SY plans");
+  const Problem problem = read_experiment(GetParam());
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << failures(plan);
+  const VerifyReport v = verify_plan(problem, plan);
+  for (const MovementReport& m : v.movements)
+    for (const PhaseReport& p : m.phases)
+      for (const ObstacleDistance& d : p.distances)
+        EXPECT_FALSE(d.violation) << m.name << "/" << p.name << ": " << d.part << " / " << d.other
+                                  << " at " << d.distance * 1000 << " mm, t = " << d.time << " s";
+}
+
+// Approximately planar (paper, after Grimme et al.: torsion near 0 away from the ends): the
+// median |torsion| over the middle 80 % of the place's transport is at most 1 /m. Why 1 /m:
+// our copy of the paper has no plot data for Figures 25–31, only the text ("planar during
+// most of the time", "essentially planar"); 1 /m over a transport path of 0.3–0.5 m turns the
+// osculating plane by at most ~0.5 rad (≈ 30°) at the median rate, where a path that winds
+// around the obstacle (its plane turning by 90° over the transport) has 3–5 /m. Undefined
+// torsion (straight stretches) is left out of the median.
+TEST_P(AvoidanceOn, TransportIsApproximatelyPlanar) {
+  KNOWN_DISAGREEMENT("median |torsion| 3.9–4.3 /m (bound 1 /m): the bounce that clears the "
+                     "torso winds the path; " << kRetreatHandOff);
+  const Problem problem = read_experiment(GetParam());
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << failures(plan);
+  const AvoidanceAnalysis a = analyse_avoidance(problem.robot, plan, 0);
+  EXPECT_LE(a.median_abs_torsion, 1.0)
+      << GetParam() << ": plane RMS " << a.plane_rms * 1000 << " mm, largest " << a.plane_max * 1000
+      << " mm, bounce " << a.bounce_used;
+}
+
+INSTANTIATE_TEST_SUITE_P(ObstacleStudy, AvoidanceOn,
+                         ::testing::Values("T1O1SY", "T1O1TY", "T1O2SY", "T1O2TY", "T2O3SY",
+                                           "T2O3TY", "T2O4SY", "T2O4TY"));
+
+class ObstaclePosition : public ::testing::TestWithParam<std::string> {};
+
+// With avoidance on, the tall obstacle needs a larger lift/descend component than the small
+// one at the same position (paper: "the magnitude of the lift/descend component, which was
+// often correlated with the height of the obstacle"): peak |dl/dt| over the analysed stretch,
+// larger by at least 5 % — a difference one can see in the figures; below that it is the
+// noise of two separate solves, not an effect of the obstacle's height.
+TEST_P(ObstaclePosition, TallObstacleGivesALargerLiftComponent) {
+  if (GetParam() != "T2O4")
+    KNOWN_DISAGREEMENT("small and tall obstacle give the same path (within 0.1 %): the bounce "
+                       "is set by the torso, not the obstacle; " << kRetreatHandOff);
+  double peak[2] = {0.0, 0.0};
+  for (int tall = 0; tall < 2; ++tall) {
+    const std::string label = GetParam() + (tall ? "TY" : "SY");
+    const Problem problem = read_experiment(label);
+    const Plan plan = plan_task(problem);
+    ASSERT_TRUE(plan.ok()) << label << ": " << failures(plan);
+    peak[tall] = analyse_avoidance(problem.robot, plan, 0).peak_lift_rate;
+  }
+  EXPECT_GE(peak[1], 1.05 * peak[0])
+      << GetParam() << ": tall " << peak[1] * 1000 << " mm/s, small " << peak[0] * 1000 << " mm/s";
+}
+
+INSTANTIATE_TEST_SUITE_P(ObstacleStudy, ObstaclePosition,
+                         ::testing::Values("T1O1", "T1O2", "T2O3", "T2O4"));
+
+}  // namespace
+}  // namespace hump
