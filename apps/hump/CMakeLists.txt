@@ -5,9 +5,8 @@ target_sources(hump_cli PRIVATE main.cpp cmd_demo.cpp cmd_metrics.cpp cmd_plan.c
 target_sources(hump_cli PRIVATE cmd_random.cpp)
 # `hump verify`: a result checked on the true geometry (docs/verify.md).
 target_sources(hump_cli PRIVATE cmd_verify.cpp)
-# `hump view`: the page bundle built by scripts/setup (viewer/dist); HUMP_VIEWER_DIST overrides it.
+# `hump view`: the page bundle built by scripts/setup (viewer/dist; where: src/report/CMakeLists.txt).
 target_sources(hump_cli PRIVATE cmd_view.cpp)
-target_compile_definitions(hump_cli PRIVATE HUMP_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")
 # `hump experiments`: reruns the paper's experiments from examples/ (docs/experiments.md).
 target_sources(hump_cli PRIVATE cmd_experiments.cpp)
 target_compile_definitions(hump_cli PRIVATE HUMP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -54,7 +54,8 @@ Command add_plan_command(CLI::App& root) {
   sub->add_option("-o,--output", args->output, "Result file (JSON, docs/result-format.md)");
   sub->add_option("--csv", args->csv_dir, "Also write per-movement CSV files into this folder");
   sub->add_option("--report", args->report_dir,
-                  "Also write a report (index.html, SVG figures, result.json) into this folder");
+                  "Also write a report (index.html, SVG figures, result.json, and viewer/: the 3D "
+                  "viewer, linked from each movement) into this folder");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return {sub, [args] { return run_plan(*args); }};
 }

@@ -39,7 +39,8 @@ int run_random(const RandomArgs& args) {
   const fs::path out_dir = fs::absolute(args.out).lexically_normal();
   RandomScenarioOptions options;
   options.base_dir = out_dir.string();
-  options.robot_file = fs::absolute(args.robot).lexically_normal().lexically_relative(out_dir).string();
+  options.robot_file =
+      fs::absolute(args.robot).lexically_normal().lexically_relative(out_dir).string();
 
   for (int i = 0; i < args.count; ++i) {
     const bool left = args.arm == "left" || (args.arm == "both" && i % 2 == 1);
@@ -51,10 +52,10 @@ int run_random(const RandomArgs& args) {
     write_file_atomically(file.string(), s.yaml);
     if (!args.quiet)
       std::cout << file.string() << ": " << (left ? "left" : "right") << " arm, "
-                << s.problem.scene.objects.size() - 1 << " objects on the table, "
-                << s.attempts << " draws (rejected: " << s.rejected_reach << " reach, "
-                << s.rejected_start << " start, " << s.rejected_pick << " pick, "
-                << s.rejected_place << " place), " << s.generate_ms << " ms\n";
+                << s.problem.scene.objects.size() - 1 << " objects on the table, " << s.attempts
+                << " draws (rejected: " << s.rejected_reach << " reach, " << s.rejected_start
+                << " start, " << s.rejected_pick << " pick, " << s.rejected_place << " place), "
+                << s.generate_ms << " ms\n";
   }
   return kExitOk;
 }

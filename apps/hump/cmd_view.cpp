@@ -1,7 +1,8 @@
 // `hump view RESULT.json -o DIR [--serve PORT]`: a static page that plays a plan in the browser
-// (docs/viewer.md). Copies the viewer bundle built from viewer/ (scripts/setup) into DIR and
-// writes the result beside it as a script (`result-data.js`), so the page opens from file://
-// with no fetch. `--serve` then serves DIR on 127.0.0.1 until interrupted.
+// (docs/viewer.md). Writes the page files of report/viewer_page.hpp into DIR: the viewer bundle
+// built from viewer/ (scripts/setup) and the result beside it as a script (`result-data.js`), so
+// the page opens from file:// with no fetch. `--serve` then serves DIR on 127.0.0.1 until
+// interrupted.
 // Exit 0 ok, 2 the result is not a readable result document, 1 no bundle or any other failure.
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -12,7 +13,6 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdint>
-#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -27,10 +27,7 @@
 #include "hump/io/atomic_file.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/result_json.hpp"
-
-#ifndef HUMP_VIEWER_DIST_DIR
-#define HUMP_VIEWER_DIST_DIR ""
-#endif
+#include "hump/report/viewer_page.hpp"
 
 namespace hump::cli {
 namespace {
@@ -43,14 +40,6 @@ struct ViewArgs {
   std::string output;
   int port = -1;  ///< < 0: do not serve
 };
-
-std::string read_binary(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // 1-based line and column of byte `offset` of `text`.
 std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
@@ -131,38 +120,6 @@ json read_result(const std::string& path, const std::string& text) {
   return doc;
 }
 
-// The built page: $HUMP_VIEWER_DIST, else viewer/dist of the source tree this hump was
-// built from.
-fs::path bundle_dir() {
-  if (const char* env = std::getenv("HUMP_VIEWER_DIST"); env && *env) return env;
-  return HUMP_VIEWER_DIST_DIR;
-}
-
-void copy_bundle(const fs::path& dist, const fs::path& out) {
-  if (dist.empty() || !fs::is_regular_file(dist / "index.html") ||
-      !fs::is_regular_file(dist / "viewer.js"))
-    throw std::runtime_error("the viewer bundle is missing (no index.html and viewer.js in '" +
-                             dist.string() +
-                             "'): run scripts/setup, which builds viewer/dist, or set "
-                             "HUMP_VIEWER_DIST to a built bundle");
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(dist)) {
-    if (!e.is_regular_file()) continue;
-    const fs::path rel = fs::relative(e.path(), dist);
-    write_file_atomically((out / rel).string(), read_binary(e.path()));
-  }
-}
-
-// The result as a JS string literal (a JSON string is one), parsed by the page itself so
-// that a damaged file gives a located message on the page.
-std::string data_script(const std::string& source, const std::string& text) {
-  const auto literal = [](const std::string& s) {
-    return json(s).dump(-1, ' ', false, json::error_handler_t::replace);
-  };
-  return "// Written by `hump view`: the result document for index.html (docs/viewer.md).\n"
-         "window.HUMP_RESULT_SOURCE = " +
-         literal(source) + ";\nwindow.HUMP_RESULT_JSON = " + literal(text) + ";\n";
-}
-
 // --- A minimal static HTTP server on loopback (GET and HEAD, one request per connection) ---
 
 const char* content_type(const fs::path& path) {
@@ -238,7 +195,7 @@ void handle(int fd, const fs::path& root) {
     respond(fd, 404, "Not Found", "text/plain", "not found\n", head);
     return;
   }
-  respond(fd, 200, "OK", content_type(file), read_binary(file), head);
+  respond(fd, 200, "OK", content_type(file), read_file_bytes(file.string()), head);
 }
 
 [[noreturn]] void serve(const fs::path& dir, int port) {
@@ -277,12 +234,12 @@ void handle(int fd, const fs::path& root) {
 int run_view(const ViewArgs& args) {
   if (!fs::is_regular_file(args.result))
     throw InputError(args.result, 0, 0, "", "found no such file, expected a result document");
-  const std::string text = read_binary(args.result);
+  const std::string text = read_file_bytes(args.result);
   read_result(args.result, text);
   const fs::path out = args.output;
-  copy_bundle(bundle_dir(), out);
-  write_file_atomically((out / "result-data.js").string(),
-                        data_script(fs::path(args.result).filename().string(), text));
+  for (const auto& [name, content] :
+       viewer_page_files(text, fs::path(args.result).filename().string()))
+    write_file_atomically((out / name).string(), content);
   std::cout << "wrote " << (out / "index.html").string() << " (open file://"
             << fs::absolute(out / "index.html").lexically_normal().string()
             << "; #movement=N opens movement N, from 0)\n";

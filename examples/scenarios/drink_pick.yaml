@@ -16,8 +16,11 @@ task:
   - name: pick_juice
     type: pick
     object: juice_bottle
-    # Directions are where the hand moves, in the grasp frame: forward along z_G and to the
-    # robot's right along y_G, i.e. (-0.707, 0.707, 0) in the world; normalised when read.
-    approach: {direction: [0, 0.707, 0.707], distance: 160}
+    # Directions are where the hand moves, in the grasp frame. The paper prints (0, .707, .707)
+    # in its target frame; in ours y_G is the fingers' closing direction, and a hand moving
+    # along it while straddling the bottle sweeps a finger through it (hump verify: 14.6 mm).
+    # We read the paper's y as the bottle's axis: forward along z_G while descending along
+    # -x_G, from 113 mm above the grasp point (docs/experiments.md).
+    approach: {direction: [-0.707, 0, 0.707], distance: 160}
     # x_G is world up: lift the bottle 100 mm.
     retreat: {direction: [1, 0, 0], distance: 100}

@@ -35,7 +35,8 @@ task:
   - name: pick
     type: pick
     object: juice_bottle
-    approach: {direction: [0, 0.707, 0.707], distance: 160}  # as printed; normalised when read
+    # The paper's (0, .707, .707) with its y read as the bottle's axis (drink_pick.yaml).
+    approach: {direction: [-0.707, 0, 0.707], distance: 160}  # normalised when read
     retreat: {direction: [1, 0, 0], distance: 100}           # lift 100 mm
   - name: place_1
     type: move

@@ -12,8 +12,8 @@
 
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
-#include "hump/plan/hand_posture.hpp"
 #include "hump/plan/collision_set.hpp"
+#include "hump/plan/hand_posture.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/robot/kinematics.hpp"
 
@@ -47,10 +47,10 @@ class Draw {
 constexpr double kTableTopLo = 0.78, kTableTopHi = 0.92;
 constexpr double kNearEdgeLo = -0.35, kNearEdgeHi = -0.10;  // the torso ends at x = -0.078
 constexpr double kMaxTableYaw = 8.0 * kDeg;
-constexpr double kObjectGap = 0.02;      // between footprints of objects
-constexpr double kTableMargin = 0.01;    // footprint inside the table top
-constexpr double kAboveTable = 0.002;    // objects rest 2 mm above the top, as in the examples
-constexpr double kReachMargin = 0.03;    // below the arm's reach, for every palm pose
+constexpr double kObjectGap = 0.02;    // between footprints of objects
+constexpr double kTableMargin = 0.01;  // footprint inside the table top
+constexpr double kAboveTable = 0.002;  // objects rest 2 mm above the top, as in the examples
+constexpr double kReachMargin = 0.03;  // below the arm's reach, for every palm pose
 constexpr double kMinMove = 0.10, kMaxMove = 0.45;  // pick spot to place spot
 
 double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
@@ -72,7 +72,7 @@ struct DrawnScene {
   double grasp_yaw_O = 0.0;          // azimuth of the grasp frame in the object frame
   double width = 0.0;                // across the fingers
   Eigen::Vector2d place_xy = Eigen::Vector2d::Zero();
-  double place_azimuth = 0.0;        // azimuth of the target frame
+  double place_azimuth = 0.0;  // azimuth of the target frame
   double pick_approach = 0.0, pick_retreat = 0.0, place_approach = 0.0, place_retreat = 0.0;
 };
 
@@ -130,15 +130,15 @@ std::string yaml_text(const DrawnScene& s, std::uint64_t seed, const RandomScena
   t += "objects:\n";
   t += "  - {name: table, position: [" + mm(s.table_center.x()) + ", " + mm(s.table_center.y()) +
        ", " + mm(s.table_center.z()) + "], euler_zyx: [" + deg(s.table_yaw) +
-       ", 0, 0], shape: {type: box, size: [" + mm(s.table_size.x()) + ", " +
-       mm(s.table_size.y()) + ", " + mm(s.table_size.z()) + "]}, support: true}\n";
+       ", 0, 0], shape: {type: box, size: [" + mm(s.table_size.x()) + ", " + mm(s.table_size.y()) +
+       ", " + mm(s.table_size.z()) + "]}, support: true}\n";
   for (const DrawnObject& b : s.objects) {
     const double z = s.table_top + kAboveTable + b.height() / 2;
     t += "  - {name: " + b.name + ", position: [" + mm(b.xy.x()) + ", " + mm(b.xy.y()) + ", " +
          mm(z) + "], euler_zyx: [" + deg(b.yaw) + ", 0, 0], shape: ";
     if (b.box)
-      t += "{type: box, size: [" + mm(b.size.x()) + ", " + mm(b.size.y()) + ", " +
-           mm(b.size.z()) + "]}}\n";
+      t += "{type: box, size: [" + mm(b.size.x()) + ", " + mm(b.size.y()) + ", " + mm(b.size.z()) +
+           "]}}\n";
     else
       t += "{type: cylinder, diameter: " + mm(b.size.x()) + ", height: " + mm(b.size.z()) + "}}\n";
   }
@@ -159,8 +159,8 @@ std::string yaml_text(const DrawnScene& s, std::uint64_t seed, const RandomScena
        ", approach: {direction: [0, 0, 1], distance: " + mm(s.pick_approach) +
        "}, retreat: {direction: " + up + ", distance: " + mm(s.pick_retreat) + "}}\n";
   t += "  - {name: place, type: place, target: place_spot, approach: {direction: " + down +
-       ", distance: " + mm(s.place_approach) + "}, retreat: {direction: [0, 0, -1], distance: " +
-       mm(s.place_retreat) + "}}\n";
+       ", distance: " + mm(s.place_approach) +
+       "}, retreat: {direction: [0, 0, -1], distance: " + mm(s.place_retreat) + "}}\n";
   t += "  - {name: move_home, type: move, posture: home}\n";
   return t;
 }
@@ -202,8 +202,7 @@ std::optional<Eigen::Vector2d> free_spot(Draw& draw, const Context& c, const Dra
   return std::nullopt;
 }
 
-std::optional<DrawnScene> draw_scene(Draw& draw, const Context& c,
-                                     const RandomScenarioOptions& o) {
+std::optional<DrawnScene> draw_scene(Draw& draw, const Context& c, const RandomScenarioOptions& o) {
   DrawnScene s;
   // The table: top height, thickness, size, a small yaw; its corner nearest the robot at x_near.
   s.table_top = draw.uniform(kTableTopLo, kTableTopHi);
@@ -362,8 +361,8 @@ std::optional<Eigen::VectorXd> certificate(const Kinematics& kin, const RobotMod
 
 Context make_context(const RandomScenarioOptions& o) {
   // The robot as the scenarios will read it: a one-movement probe document.
-  const std::string probe = "robot: {file: \"" + o.robot_file + "\", arm: " +
-                            (o.arm == ArmSide::kRight ? "right" : "left") +
+  const std::string probe = "robot: {file: \"" + o.robot_file +
+                            "\", arm: " + (o.arm == ArmSide::kRight ? "right" : "left") +
                             "}\ntask: [{name: m, type: move, posture: home}]\n";
   Context c;
   c.robot = read_scenario_string(probe, "hump random (robot)", o.base_dir).robot;
@@ -398,7 +397,8 @@ std::uint64_t scenario_seed(std::uint64_t run_seed, std::uint64_t index) {
 RandomScenario make_random_scenario(std::uint64_t seed, const RandomScenarioOptions& options) {
   if (options.min_objects < 1 || options.max_objects > 6 ||
       options.min_objects > options.max_objects)
-    throw std::invalid_argument("hump random: objects per table must be within 1 <= min <= max <= 6");
+    throw std::invalid_argument(
+        "hump random: objects per table must be within 1 <= min <= max <= 6");
   if (options.max_attempts < 1) throw std::invalid_argument("hump random: max_attempts < 1");
   const Context c = make_context(options);
   Draw draw(seed);
@@ -414,8 +414,8 @@ RandomScenario make_random_scenario(std::uint64_t seed, const RandomScenarioOpti
     std::string text = yaml_text(*scene, seed, options);
     Problem problem;
     try {
-      problem = read_scenario_string(text, "random_" + std::to_string(seed) + ".yaml",
-                                     options.base_dir);
+      problem =
+          read_scenario_string(text, "random_" + std::to_string(seed) + ".yaml", options.base_dir);
     } catch (const InputError& e) {
       // The home posture overlaps an object: draw again. Anything else is a generator bug.
       if (e.field() != "start_posture") throw;
@@ -458,7 +458,8 @@ RandomScenario make_random_scenario(std::uint64_t seed, const RandomScenarioOpti
       const bool grasping = k == 1, placing = k == 4;
       const Eigen::VectorXd& hand = k < 1 ? poses.grasp.preshape : poses.grasp.grasp;
       const ClearanceSet* pairs = grasping ? &grasp_pairs : placing ? &place_pairs : nullptr;
-      const auto answer = certificate(kin, robot, starts, hand, poses.all[k], pairs, problem.settings);
+      const auto answer =
+          certificate(kin, robot, starts, hand, poses.all[k], pairs, problem.settings);
       if (answer) {
         starts[0] = *answer;
       } else {
@@ -469,9 +470,9 @@ RandomScenario make_random_scenario(std::uint64_t seed, const RandomScenarioOpti
     if (!certified) continue;
     out.yaml = std::move(text);
     out.problem = std::move(problem);
-    out.generate_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
-                                                              clock_start)
-                        .count();
+    out.generate_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - clock_start)
+            .count();
     return out;
   }
   throw std::runtime_error("hump random: no scene of seed " + std::to_string(seed) +

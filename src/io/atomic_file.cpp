@@ -6,6 +6,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace hump {
@@ -34,6 +35,14 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     fs::remove(temp, ignored);
     throw std::runtime_error("cannot move " + temp.string() + " to " + path + ": " + ec.message());
   }
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace hump

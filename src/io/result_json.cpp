@@ -134,6 +134,7 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
     out["failure"] = failure;
   }
   out["solve_ms"] = options.wall_clock ? m.solve_ms : 0.0;
+  out["retreat_ends_at_rest"] = m.retreat_ends_at_rest;
   if (m.phases.empty()) {
     out["start_time"] = nullptr;
     out["duration"] = nullptr;

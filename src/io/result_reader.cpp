@@ -502,6 +502,7 @@ MovementResult Reader::movement(const Json& j, int dof) {
     }
   }
   m.solve_ms = number_at(j, "solve_ms");
+  m.retreat_ends_at_rest = boolean_at(j, "retreat_ends_at_rest");
   for (const char* name : {"measures", "measures_all_phases"}) {
     const Json& mj = key(j, name);
     At at(*this, std::string(name));

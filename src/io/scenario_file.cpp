@@ -51,6 +51,7 @@ const std::vector<std::string_view> kSettingsKeys = {"lambda",
                                                      "epsilon_t",
                                                      "preshape_extra",
                                                      "grip_width_ratio",
+                                                     "handoff_overshoot",
                                                      "dense_check_factor",
                                                      "target_solver",
                                                      "bounce_solver"};
@@ -284,6 +285,8 @@ PlannerSettings read_settings(const YamlNode& node, const RobotModel& robot) {
     s.epsilon_t = read_seconds(*v, 10.0);
   s.preshape_extra = node.number_or("preshape_extra", kNonNegativeAngleSpec, s.preshape_extra);
   s.grip_width_ratio = node.number_or("grip_width_ratio", kGripRatioSpec, s.grip_width_ratio);
+  s.handoff_overshoot =
+      node.number_or("handoff_overshoot", kNonNegativeAngleSpec, s.handoff_overshoot);
   if (const std::optional<YamlNode> v = node.find("dense_check_factor"))
     s.dense_check_factor = read_int(*v, 10, 1000);
   if (const std::optional<YamlNode> v = node.find("target_solver"))
@@ -436,7 +439,8 @@ bool overlaps_body(const Object& object, const BodyBox& body) {
 // or at scene.file for an object of the scene file.
 void check_objects_clear_of_body(const YamlNode& root, const Problem& p) {
   std::vector<YamlNode> inline_nodes;
-  if (const std::optional<YamlNode> objects = root.find("objects")) inline_nodes = objects->items("");
+  if (const std::optional<YamlNode> objects = root.find("objects"))
+    inline_nodes = objects->items("");
   const std::size_t from_file = p.scene.objects.size() - inline_nodes.size();
   for (std::size_t i = 0; i < p.scene.objects.size(); ++i) {
     const Object& object = p.scene.objects[i];

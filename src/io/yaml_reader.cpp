@@ -156,7 +156,10 @@ std::optional<NotText> find_non_text(const std::string& text) {
       continue;
     }
     // UTF-8 (RFC 3629): lead byte, continuation bytes, no overlong forms or surrogates.
-    const std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    const std::size_t n = c >= 0xc2 && c <= 0xdf   ? 2
+                          : c >= 0xe0 && c <= 0xef ? 3
+                          : c >= 0xf0 && c <= 0xf4 ? 4
+                                                   : 0;
     bool ok = n > 0 && i + n <= text.size();
     for (std::size_t k = 1; ok && k < n; ++k) ok = (byte(i + k) & 0xc0) == 0x80;
     if (ok && n >= 3) {
@@ -548,7 +551,8 @@ YamlDocument YamlDocument::from_string(const std::string& text, const std::strin
   if (const std::optional<NotText> bad = find_non_text(text)) {
     const std::size_t nl = bad->offset == 0 ? std::string::npos : text.rfind('\n', bad->offset - 1);
     const std::size_t column = nl == std::string::npos ? bad->offset : bad->offset - nl - 1;
-    const auto line = std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad->offset), '\n');
+    const auto line =
+        std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(bad->offset), '\n');
     throw InputError(display_name, static_cast<int>(line) + 1, static_cast<int>(column) + 1, "",
                      "found " + bad->what + " (at byte " + std::to_string(bad->offset) +
                          "), expected YAML text in UTF-8 (is this a binary file?)");

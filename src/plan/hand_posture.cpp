@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hump/robot/collision.hpp"
 #include "hump/robot/hand.hpp"
+#include "hump/robot/kinematics.hpp"
 
 namespace hump {
 
@@ -42,6 +44,18 @@ Eigen::VectorXd hand_posture(const RobotModel& robot, double flexion) {
 }
 
 }  // namespace
+
+double fingertip_cover_radius(const RobotModel& robot) {
+  std::vector<std::string> tips;
+  for (const CapsuleLink& c : robot.shapes.capsules)
+    for (int k = 0; k < 3; ++k)
+      if (c.point_b == finger_point(k, kTip) || c.point_a == finger_point(k, kTip))
+        tips.push_back(c.name);
+  double r = 0.0;
+  for (const CollisionSphere& s : make_collision_spheres(robot, Kinematics(robot)))
+    if (std::find(tips.begin(), tips.end(), s.link) != tips.end()) r = std::max(r, s.radius);
+  return r;
+}
 
 GripRange barrett_grip_range(const RobotModel& robot, const PlannerSettings& settings) {
   const auto [lo, hi] = flexion_range(robot, settings);
@@ -81,14 +95,33 @@ PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
                             " is outside the hand's grip range [" + mm(range.narrowest) + ", " +
                             mm(range.widest) + "]");
 
+  // The closure equation places the fingertips' axis points; their covering spheres reach
+  // fingertip_cover_radius further in. The original's ratio opened the grip by 0.1·w on each
+  // side, less than that radius below ~120 mm (a 50 mm cylinder had the distal links 5 mm
+  // inside it at the grasp), so the grip opens at least by the radius plus kGraspGap.
+  const double tip_radius = fingertip_cover_radius(robot);
+  const double thinnest = object_width + 2.0 * (tip_radius + kGraspGap);
+  if (thinnest > range.widest)
+    throw std::domain_error("plan_power_grasp: object width " + mm(object_width) +
+                            " plus the fingertips' " + mm(thinnest - object_width) +
+                            " is wider than the hand opens (" + mm(range.widest) + ")");
   PowerGrasp g;
   g.object_width = object_width;
-  g.grip_width = std::min(settings.grip_width_ratio * object_width, range.widest);
+  g.tip_radius = tip_radius;
+  g.grip_width =
+      std::min(std::max(settings.grip_width_ratio * object_width, thinnest), range.widest);
   // grip_width ≤ width at `lo`, so the closure angle on the falling branch is ≥ lo.
   g.flexion = std::clamp(barrett_closure_angle(robot.hand, g.grip_width, hi), lo, hi);
   g.palm_distance = barrett_palm_distance(robot.hand, g.flexion);
   g.grasp = hand_posture(robot, g.flexion);
-  g.preshape = hand_posture(robot, std::max(g.flexion - settings.preshape_extra, lo));
+  // The pre-shape is the original's: preshape_extra wider than its grasp, the closure for
+  // ratio · width without the fingertips (so ~7° wider than ours, and no wider than before).
+  const double original = std::clamp(
+      barrett_closure_angle(robot.hand, std::min(settings.grip_width_ratio * object_width,
+                                                 range.widest), hi),
+      lo, hi);
+  g.preshape = hand_posture(
+      robot, std::max(std::min(original - settings.preshape_extra, g.flexion), lo));
   g.release = g.preshape;
   return g;
 }

@@ -37,6 +37,8 @@ struct Context {
   const PlannerSettings& settings;
   Kinematics kin;
   TimingOptions timing;
+  /// target_clearance_margin of transport target postures (a retry raises it).
+  double transport_margin = 0.0;
 };
 
 TimingOptions timing_options(const RobotModel& robot, const PlannerSettings& s) {
@@ -56,6 +58,7 @@ TimingOptions timing_options(const RobotModel& robot, const PlannerSettings& s) 
 // A failure of the current movement, recorded where it happened.
 struct Failure {
   std::string phase, nlp, reason;
+  double direct_shortfall = 0.0;  // m: how far the direct transport fell short of a clearance
 };
 
 // One planned phase before it is stored: the closed form and its timing.
@@ -79,6 +82,8 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
                                               const Eigen::VectorXd& hand,
                                               const Eigen::Isometry3d& X_WP, ClearanceSet cs,
                                               MovementResult& m, Failure& fail) {
+  PlannerSettings settings = c.settings;
+  if (phase == "transport") settings.target_clearance_margin = c.transport_margin;
   TargetPostureRequest req;
   req.robot = &c.robot;
   req.start = start;
@@ -86,7 +91,7 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
   req.X_WP = X_WP;
   req.clearances = std::move(cs);
   req.phase = phase;
-  TargetPostureResult r = solve_target_posture(req, c.settings);
+  TargetPostureResult r = solve_target_posture(req, settings);
   m.nlps.push_back(r.record);
   // IPOPT is local: a solve from the start posture may end infeasible although the pose is
   // reachable. Retry from fixed, deterministic other starts before giving up.
@@ -96,7 +101,7 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
     if (r.ok() || r.status == TargetPostureStatus::kCollision) break;
     if (r.solve.iterations == 0 && r.status == TargetPostureStatus::kUnreachable) break;  // by reach
     req.initial_arm = alt;
-    r = solve_target_posture(req, c.settings);
+    r = solve_target_posture(req, settings);
     m.nlps.push_back(r.record);
   }
   if (!r.ok()) {
@@ -189,6 +194,42 @@ bool check_with_handoff(const Context& c, const PhaseFactory& of, const Clearanc
   return true;
 }
 
+// How far (rad) each joint of `p` leaves the range between its start and end positions,
+// sampled at `samples` + 1 instants.
+Eigen::VectorXd range_overshoot(const Phase& p, int samples) {
+  const JointState a = p.start_state(), b = p.end_state();
+  const Eigen::VectorXd lo = a.q.cwiseMin(b.q), hi = a.q.cwiseMax(b.q);
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(a.q.size());
+  JointSample s;
+  for (int i = 1; i < samples; ++i) {
+    p.evaluate(p.duration() * i / samples, s);
+    out = out.cwiseMax((s.q - hi).cwiseMax(lo - s.q));
+  }
+  return out;
+}
+
+// A transport that starts moving (after a retreat, (29)–(31)) inherits the retreat's end
+// velocity and acceleration. (22) is monotone from θ₀ to θ_tran only when they point its
+// way and are small against Δθ/T: a joint that turns back, or a long transport, carries the
+// ω₀T and ½α₀T² terms past its range (e.g. the fingers opened by a release, then closed
+// for the move home, went below their limit). Returns the reason when the hand-off makes
+// some joint overshoot by more than `tolerance` beyond what the same movement from rest does.
+std::optional<std::string> handoff_overshoot(const Phase& direct, const JointState& end,
+                                             double tolerance) {
+  const JointState start = direct.start_state();
+  if (start.qd.isZero() && start.qdd.isZero()) return std::nullopt;
+  const int samples = 400;
+  const Eigen::VectorXd moving = range_overshoot(direct, samples);
+  const Eigen::VectorXd rest =
+      range_overshoot(Phase::direct(JointState::at_rest(start.q), end, direct.duration()), samples);
+  Eigen::Index k = 0;
+  const double worst = (moving - rest).maxCoeff(&k);
+  if (!(worst > tolerance)) return std::nullopt;
+  return "hand-off: joint " + std::to_string(k) + " starts at " + std::to_string(start.qd[k]) +
+         " rad/s from the previous retreat and overshoots its range by " +
+         std::to_string(moving[k]) + " rad (from rest " + std::to_string(rest[k]) + " rad)";
+}
+
 // The transport: direct movement, and when it collides a bounce posture (Algorithm 1, 17–19),
 // then the dense check; a dense-check failure is repaired by denser constraints and a margin.
 std::optional<TimedPhase> plan_transport(const Context& c, const JointState& start,
@@ -205,8 +246,13 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
   }
   out.timing = *timing;
   const int steps = timing->steps;
-  if (check_with_handoff(c, direct_of, cs, next, out)) return out;
   Phase direct = direct_of(timing->final_duration);
+  if (auto why = handoff_overshoot(direct, end, c.settings.handoff_overshoot)) {
+    fail = {"transport", "hand-off", *why};
+    return std::nullopt;
+  }
+  if (check_with_handoff(c, direct_of, cs, next, out)) return out;
+  const double shortfall = std::max(0.0, -out.check.min_clearance);
   if (!avoid) {
     fail = {"transport", "", "direct movement fails the check and obstacle avoidance is off: " +
                                  out.check.reason};
@@ -219,7 +265,8 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
     if (!b) {
       fail = {"transport", "bounce posture",
               std::string("no collision-free bounce posture (") + to_string(b.status) + ")" +
-                  (b.message.empty() ? "" : ": " + b.message)};
+                  (b.message.empty() ? "" : ": " + b.message),
+              shortfall};
       return std::nullopt;
     }
     // The composite changes the joint speeds: time it again with the bounce fixed.
@@ -241,17 +288,23 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
     spec.constraint_floor += 0.002 + std::max(0.0, -out.check.min_clearance) / 16.0;
     spec.start_posture = b.theta_b;
   }
-  fail = {"transport", "bounce posture", "dense check still fails after repair: " + out.check.reason};
+  fail = {"transport", "bounce posture", "dense check still fails after repair: " + out.check.reason,
+          shortfall};
   return std::nullopt;
 }
 
-// A direct approach (26) or retreat (29): timed, then densely checked.
+// A direct approach (26) or retreat (29): timed, then densely checked. A retreat `to_rest`
+// is the rest-to-rest direct movement (22) instead, for when the next movement cannot take
+// over (29)'s end velocity (handoff_overshoot).
 std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string& name,
                                             const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                            const ClearanceSet& cs, Failure& fail) {
+                                            const ClearanceSet& cs, Failure& fail,
+                                            bool to_rest = false) {
   const bool approach = name == "approach";
   const PhaseFactory of = [&](double T) {
-    return approach ? Phase::approach(q0, q1, T) : Phase::retreat(q0, q1, T);
+    if (approach) return Phase::approach(q0, q1, T);
+    if (to_rest) return Phase::direct(JointState::at_rest(q0), JointState::at_rest(q1), T);
+    return Phase::retreat(q0, q1, T);
   };
   const auto timing = time_phase(c, name, of, fail);
   if (!timing) return std::nullopt;
@@ -335,7 +388,8 @@ namespace {
 
 // Plans one movement from `state`; updates the scene and the held object on success.
 MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointState& state,
-                             Scene& scene, std::optional<Held>& held, double& clock) {
+                             Scene& scene, std::optional<Held>& held, double& clock,
+                             bool retreat_to_rest, double* direct_shortfall = nullptr) {
   const auto t0 = Clock::now();
   MovementResult m;
   m.name = spec.name;
@@ -346,6 +400,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   auto finish = [&](bool ok) {
     m.ok = ok;
     if (!ok) {
+      if (direct_shortfall) *direct_shortfall = fail.direct_shortfall;
       m.failure_phase = fail.phase;
       m.failure_nlp = fail.nlp;
       m.failure_reason = fail.reason;
@@ -357,6 +412,10 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       m.measures = movement_measures(c, m, false);
       m.measures_all_phases = movement_measures(c, m, true);
       m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
+      // An approach ends in a stop (grasp or release) with (28)'s q̈ = −α₀: the next movement
+      // starts from rest there; handing the deceleration on would push (22) past its range.
+      if (!m.phases.empty() && m.phases.back().name == "approach")
+        m.end_state = JointState::at_rest(m.end_state.q);
       state = m.end_state;
     }
     return m;
@@ -517,7 +576,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   if (!tran) return finish(false);
   std::optional<TimedPhase> ret;
   if (spec.retreat) {
-    ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail);
+    ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail, retreat_to_rest);
     if (!ret) return finish(false);
   }
   store_phase(c, "transport", std::move(*tran), clock, m);
@@ -528,18 +587,80 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   return finish(true);
 }
 
+// A transport target posture keeps target_clearance_margin off its clearances, but the
+// direct movement can still come closer on its way in, near its end where no bounce helps
+// (s(τ) → 0): e.g. the obstacle study's picks, where the fingers open past the pre-shape
+// before the approach closes them (the (22) hand-off into the approach's ω) and F3 dips
+// 10.4 mm towards the torso. Such a failure is planned again with the transport's target
+// posture kept further off, by what the direct movement lacked plus 2 mm, twice at most.
+MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& spec,
+                                          JointState& state, Scene& scene,
+                                          std::optional<Held>& held, double& clock,
+                                          bool retreat_to_rest) {
+  double shortfall = 0.0;
+  MovementResult m = plan_movement(c, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
+  double spent_ms = m.solve_ms;
+  Context wider = c;
+  for (int retry = 0; retry < 2; ++retry) {
+    const bool late = !m.ok && m.failure_phase == "transport" && m.failure_nlp == "bounce posture";
+    if (!late || !(shortfall > 0.0)) break;
+    wider.transport_margin += shortfall + 0.002;
+    if (wider.transport_margin > 0.05) break;
+    MovementResult again =
+        plan_movement(wider, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
+    spent_ms += again.solve_ms;
+    again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
+    m = std::move(again);
+  }
+  m.solve_ms = spent_ms;
+  return m;
+}
+
 }  // namespace
 
 Plan plan_task(const Problem& problem) {
   Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
-            timing_options(problem.robot, problem.settings)};
+            timing_options(problem.robot, problem.settings),
+            problem.settings.target_clearance_margin};
   Plan plan;
   JointState state = JointState::at_rest(problem.start_posture);
   Scene scene = problem.scene;
   std::optional<Held> held;
   double clock = 0.0;
+  // What a movement started from, to plan it again with its retreat ending at rest.
+  struct Before {
+    JointState state;
+    Scene scene;
+    std::optional<Held> held;
+    double clock = 0.0;
+  };
+  std::optional<Before> before_previous;
   for (const MovementSpec& spec : problem.task) {
-    plan.movements.push_back(plan_movement(c, spec, state, scene, held, clock));
+    Before before{state, scene, held, clock};
+    MovementResult m = plan_movement_with_margins(c, spec, state, scene, held, clock, false);
+    // A movement that starts moving (the previous retreat, (29)) and fails — a hand-off that
+    // overshoots, or anything the inherited velocity causes — is planned again from rest,
+    // with the previous movement's retreat ending at rest (a stop the paper does not make).
+    if (!m.ok && before_previous && !(before.state.qd.isZero() && before.state.qdd.isZero())) {
+      Before b = *before_previous;
+      MovementResult previous = plan_movement_with_margins(
+          c, problem.task[plan.movements.size() - 1], b.state, b.scene, b.held, b.clock, true);
+      if (previous.ok) {
+        previous.solve_ms += plan.movements.back().solve_ms;
+        previous.retreat_ends_at_rest = true;
+        plan.movements.back() = std::move(previous);
+        state = b.state;
+        scene = b.scene;
+        held = b.held;
+        clock = b.clock;
+        before = b;  // what this movement now starts from
+        const double failed_ms = m.solve_ms;
+        m = plan_movement_with_margins(c, spec, state, scene, held, clock, false);
+        m.solve_ms += failed_ms;
+      }
+    }
+    plan.movements.push_back(std::move(m));
+    before_previous = before;
     if (!plan.movements.back().ok) break;
   }
   for (const MovementResult& m : plan.movements) plan.solve_ms += m.solve_ms;

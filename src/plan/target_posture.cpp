@@ -133,8 +133,10 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
           set.add_pair({s, o, settings.body_clearance});
           break;
         case ObstacleKind::kTarget:
-          if (!held && on_hand[s] && spec.grasping_target) continue;
-          set.add_pair({s, o, settings.target_clearance});
+          // The hand closes on the target: its palm and fingers may come near (the grip keeps
+          // them off, hand_posture.hpp) but not into it; the rest of the arm keeps ζ.
+          set.add_pair({s, o, !held && on_hand[s] && spec.grasping_target ? 0.0
+                                                                          : settings.target_clearance});
           break;
       }
     }
@@ -399,20 +401,34 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   // only slow IPOPT down (each inactive row still carries a slack and a barrier term).
   const ClearanceSet& all = request.clearances;
   std::vector<bool> active(static_cast<size_t>(all.size()), false);
-  const auto add_near_pairs = [&](const Eigen::VectorXd& x) {
-    int added = 0;
-    if (all.size() == 0) return added;
+  // g of every pair at arm joints x.
+  const auto pair_values = [&](const Eigen::VectorXd& x) {
+    Eigen::VectorXd g(all.size());
     const Kinematics& kin = full.kinematics();
     KinematicsData data = kin.make_data();
     kin.forward(full.posture(x), data);
-    Eigen::VectorXd g(all.size());
     all.evaluate(data, g);
+    return g;
+  };
+  const auto add_near_pairs = [&](const Eigen::VectorXd& x) {
+    int added = 0;
+    if (all.size() == 0) return added;
+    const Eigen::VectorXd g = pair_values(x);
     for (int k = 0; k < all.size(); ++k)
       if (g[k] < kScreenDistance && !active[static_cast<size_t>(k)]) {
         active[static_cast<size_t>(k)] = true;
         ++added;
       }
     return added;
+  };
+  const auto left_out_keep_margin = [&](const Eigen::VectorXd& x) {
+    if (all.size() == 0) return true;
+    const Eigen::VectorXd g = pair_values(x);
+    for (int k = 0; k < all.size(); ++k)
+      if (!active[static_cast<size_t>(k)] &&
+          g[k] < settings.target_clearance_margin - kCheckSlack)
+        return false;
+    return true;
   };
   add_near_pairs(initial);
 
@@ -443,7 +459,9 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     const Eigen::VectorXd x = full.clamp_to_bounds(solve.x);
     result.check = full.check(x);
     if (!succeeded(solve.status) || !pose_holds(result.check, settings)) break;
-    if (clearances_hold(result.check)) {
+    // A pair left out of the solve must keep the margin too (the answer may have moved near
+    // it; without this the 1 mm margin held only for the pairs near the start posture).
+    if (clearances_hold(result.check) && left_out_keep_margin(x)) {
       result.posture = full.posture(x);
       return finish(TargetPostureStatus::kOk, {});
     }

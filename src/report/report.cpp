@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "hump/io/result_json.hpp"
+#include "hump/report/viewer_page.hpp"
 #include "report_internal.hpp"
 
 namespace hump {
@@ -126,6 +127,11 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
   if (title.empty()) title = scenario_description(problem.source);
   if (title.empty()) title = std::filesystem::path(problem.source).filename().string();
   const double rate = options.sample_rate_hz;
+  // The viewer page goes into viewer/ when its bundle is built; without one the report is
+  // still written, and says so where the links would be.
+  const std::string bundle =
+      options.viewer_bundle.empty() ? viewer_bundle_dir() : options.viewer_bundle;
+  const bool viewer = viewer_bundle_present(bundle);
 
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -138,7 +144,14 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
   if (options.wall_clock)
     h << " · planned in " << fixed(plan.solve_ms, 0) << " ms on "
       << xml_escape(machine_description());
-  h << " · result: <a href=\"result.json\">result.json</a></p>\n";
+  h << " · result: <a href=\"result.json\">result.json</a>";
+  if (viewer)
+    h << " · <a href=\"viewer/index.html\">the whole task in the 3D viewer</a>; each movement "
+         "below links to it at that movement</p>\n";
+  else
+    h << "</p>\n<p class=\"meta\">No 3D viewer in this report: the viewer bundle is not built "
+         "(run <code>scripts/setup</code> or <code>scripts/viewer-build</code>, then write the "
+         "report again, or run <code>hump view result.json -o DIR</code> later).</p>\n";
   if (paper) {
     h << "<p>Paper: " << xml_escape(paper->title);
     if (!paper->finding.empty()) h << ". It reports: " << xml_escape(paper->finding);
@@ -193,6 +206,12 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
     h << "<h2 id=\"m-" << file_stem(m.name) << "\">Movement " << i + 1 << ": " << xml_escape(m.name)
       << " (" << to_string(m.type) << ")" << (pm ? " — paper " + xml_escape(pm->figure) : "")
       << "</h2>\n";
+    // Movement i of the result document: the viewer's 0-based #movement index.
+    if (viewer && !m.phases.empty())
+      h << "<p><a class=\"viewer\" href=\"viewer/index.html#movement=" << i << "\">"
+        << (m.ok ? "Open this movement in the 3D viewer"
+                 : "Open the phases planned before the failure in the 3D viewer")
+        << "</a></p>\n";
     if (!m.ok) {
       h << "<p class=\"fail\">No solution: " << xml_escape(failure_text(m)) << "</p>\n";
       continue;
@@ -266,6 +285,9 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
   ResultOptions ro;
   ro.wall_clock = options.wall_clock;
   r.result_json = result_to_json(problem, plan, ro);
+  if (viewer)
+    for (auto& [name, content] : viewer_page_files(r.result_json, "result.json", bundle))
+      r.viewer_files.emplace_back("viewer/" + name, std::move(content));
   return r;
 }
 

@@ -104,6 +104,7 @@ void write_report(const std::string& dir, const Report& report) {
   files.emplace_back("index.html", report.html);
   for (const ReportFigure& f : report.figures) files.emplace_back(f.file, render_svg(f.plot));
   if (!report.result_json.empty()) files.emplace_back("result.json", report.result_json);
+  files.insert(files.end(), report.viewer_files.begin(), report.viewer_files.end());
   write_folder_atomically(dir, files);
 }
 
@@ -128,6 +129,7 @@ ExperimentSummary summarize(const PaperExperiment& experiment, const std::string
   s.experiment = &experiment;
   s.folder = folder;
   s.planned = plan.ok() && plan.movements.size() > 0;
+  s.viewer = !report.viewer_files.empty();
   s.solve_ms = plan.solve_ms;
   for (const MovementResult& m : plan.movements) {
     MovementSummary ms{m.name, m.type, m.ok, {}, m.measures, m.measures_all_phases, m.solve_ms};
@@ -151,9 +153,15 @@ void results_table(std::ostringstream& h, const ExperimentSummary& row, bool wal
        "<th>NJS (L = path)</th><th>NJS (L = distance)</th><th>paper NJS¹</th><th>NMU</th>"
        "<th>paper NMU</th>"
     << (wall_clock ? "<th>solve ms</th><th>paper ms²</th>" : "") << "</tr>\n";
-  for (const MovementSummary& m : row.movements) {
+  for (std::size_t i = 0; i < row.movements.size(); ++i) {
+    const MovementSummary& m = row.movements[i];
     const PaperMovement* p = find_paper_movement(e, m.name);
-    h << "<tr><td class=\"l\">" << xml_escape(m.name) << " (" << to_string(m.type) << ")</td>";
+    h << "<tr><td class=\"l\">" << xml_escape(m.name) << " (" << to_string(m.type) << ")";
+    // The movement in the report's viewer page (0-based index into the result's movements).
+    if (row.viewer && m.ok)
+      h << " · <a href=\"" << xml_escape(row.folder) << "/viewer/index.html#movement=" << i
+        << "\">3D</a>";
+    h << "</td>";
     if (m.ok)
       h << "<td class=\"l ok\">ok</td><td>" << fixed(m.measures.njs, 1) << "</td><td>"
         << fixed(m.measures.njs_chord, 1) << "</td>";
@@ -204,7 +212,10 @@ std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, b
     << detail::report_css() << "</style></head><body>\n<h1>The paper's experiments, rerun</h1>\n";
   h << "<p class=\"meta\">Each experiment of hump-paper.md (\"Results\", \"Naturalistic "
        "obstacles-avoidance\") planned from its scenario file; each link opens its report with "
-       "the figures."
+       "the figures"
+    << (std::any_of(rows.begin(), rows.end(), [](const ExperimentSummary& r) { return r.viewer; })
+            ? ", each <em>3D</em> link a movement in the report's 3D viewer."
+            : ". (No 3D viewer: its bundle is not built; run scripts/setup.)")
     << (wall_clock ? " Solve times measured on " + xml_escape(machine_description()) + "." : "")
     << "</p>\n";
   bool results = false, obstacles = false;

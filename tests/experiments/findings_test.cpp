@@ -119,6 +119,10 @@ TEST(Findings, ObstacleFreeMoveIsOneSmoothStroke) {
 // Paper Figures 9–11: pick, place and move each have one movement unit (NMU exact; the
 // paper's convention: a movement's retreat belongs to the next movement).
 TEST(Findings, ToyVehicleMovementsPlanWithOneMovementUnitEach) {
+  KNOWN_DISAGREEMENT("the move home has NMU 2: after the place's retreat, which ends at rest "
+                     "(the move cannot take over its end velocity: the release opened the "
+                     "fingers), the direct move brings f3_distal within the base plate's "
+                     "clearance and needs a bounce (docs/planner.md, Hand-offs)");
   const Problem problem = read_experiment("toy_vehicle");
   const Plan plan = plan_task(problem);
   ASSERT_TRUE(plan.ok()) << failures(plan);
@@ -129,8 +133,10 @@ TEST(Findings, ToyVehicleMovementsPlanWithOneMovementUnitEach) {
 // Paper Figures 15–21: pick, place 1, place 2 and the move have one unit (the move "with the
 // previous retreat", Figure 21); pour and post-pour have two in the paper: ours are recorded.
 TEST(Findings, DrinkMovementsPlanWithOneMovementUnitForPickPlaceAndMove) {
-  KNOWN_DISAGREEMENT("place_1 and place_2 have NMU 2: both need a bounce posture after the "
-                     "retreat hand-off; " << kRetreatHandOff);
+  KNOWN_DISAGREEMENT("place_1 has NMU 2: it needs a bounce posture to carry the bottle past "
+                     "bottle_2; place_2's retreat ends at rest (the move cannot take over its "
+                     "end velocity), so its retreat and the move are two units, not one "
+                     "(docs/planner.md, Hand-offs)");
   const Problem problem = read_experiment("drink_serving");
   const Plan plan = plan_task(problem);
   ASSERT_TRUE(plan.ok()) << failures(plan);
@@ -203,8 +209,6 @@ bool collides_with(const VerifyReport& v, const std::string& movement, const std
 // movement itself, checked independently on the true shapes (verify_plan, FCL): planned
 // without the obstacle (avoidance off, so it stays direct) and verified with it.
 TEST(Findings, T2O4TNCollidesWithTheObstacle) {
-  KNOWN_DISAGREEMENT("the direct place transport hits the torso (112 mm short), not the "
-                     "obstacle; " << kRetreatHandOff);
   const Problem problem = read_experiment("T2O4TN");
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);

@@ -162,10 +162,10 @@ TEST(ScenarioFile, DrinkPickExample) {
   EXPECT_EQ(pick.type, MovementType::kPick);
   EXPECT_EQ(pick.object, "juice_bottle");
   ASSERT_TRUE(pick.approach && pick.retreat);
-  // (0, .707, .707) normalised; 160 mm in m.
+  // (-.707, 0, .707) normalised (the paper's y read as the bottle's axis); 160 mm in m.
   EXPECT_NEAR(pick.approach->direction_T.norm(), 1.0, 1e-15);
   EXPECT_TRUE(
-      pick.approach->direction_T.isApprox(Eigen::Vector3d(0, 1, 1) / std::sqrt(2.0), 1e-15));
+      pick.approach->direction_T.isApprox(Eigen::Vector3d(-1, 0, 1) / std::sqrt(2.0), 1e-15));
   EXPECT_DOUBLE_EQ(pick.approach->distance, 0.160);
   EXPECT_DOUBLE_EQ(pick.retreat->distance, 0.100);
   const GraspSpec* grasp = p.find_grasp("juice_bottle");
@@ -181,10 +181,12 @@ TEST(ScenarioFile, DrinkPickExample) {
   // Within 2 mm of the published grasp point, which is the scene's grasp_juice target.
   EXPECT_LT((X_WG.translation() - p.scene.find_target("grasp_juice")->X_WT.translation()).norm(),
             0.002);
-  // The hand moves forward (−x) and to the right (+y) while it approaches.
+  // The hand moves forward (−x) and down (−z) while it approaches, never along the fingers'
+  // closing direction (y_G, world y).
   const Eigen::Vector3d approach_W = X_WG.linear() * pick.approach->direction_T;
   EXPECT_LT(approach_W.x(), -0.7);
-  EXPECT_GT(approach_W.y(), 0.7);
+  EXPECT_LT(approach_W.z(), -0.7);
+  EXPECT_NEAR(approach_W.y(), 0.0, 1e-12);
   // Reachable with the published palm distance and with the Barrett closure's.
   expect_task_reachable(p, 0.0456);
   expect_task_reachable(p, barrett_palm_distance_for(p.robot, *grasp->width));

@@ -10,7 +10,9 @@
 #include "hump/plan/hand_posture.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/hand.hpp"
+#include "hump/robot/collision.hpp"
 #include "hump/robot/kinematics.hpp"
+#include "hump/scene/clearance.hpp"
 
 namespace hump {
 namespace {
@@ -23,23 +25,74 @@ PlannerSettings width_as_given() {
   return s;
 }
 
-TEST(PowerGrasp, PublishedClosureWhenTheWidthIsTakenAsGiven) {
+TEST(PowerGrasp, PublishedClosureOfTheBarrettEquation) {
   const RobotModel robot = make_aros(ArmSide::kRight);
+  const double hi = 140.0 * kDeg;
   // aros.md: d_obj = 90 mm gives θ ≈ 58.3°, 108 mm gives θ ≈ 53.4°.
+  EXPECT_NEAR(barrett_closure_angle(robot.hand, 0.090, hi) / kDeg, 58.3, 0.05);
+  EXPECT_NEAR(barrett_closure_angle(robot.hand, 0.108, hi) / kDeg, 53.4, 0.05);
+  // The grasp solves it for the fingertips' axis points: the object plus a covering-sphere
+  // radius on each side.
   const PowerGrasp g90 = plan_power_grasp(robot, 0.090, width_as_given());
-  EXPECT_NEAR(g90.flexion / kDeg, 58.3, 0.05);
-  EXPECT_DOUBLE_EQ(g90.grip_width, 0.090);
-  EXPECT_NEAR(plan_power_grasp(robot, 0.108, width_as_given()).flexion / kDeg, 53.4, 0.05);
+  EXPECT_GT(g90.tip_radius, 0.010);  // the distal capsule's 10 mm, inflated by its cover
+  EXPECT_LE(g90.tip_radius, 0.010 * robot.sphere_inflation + 1e-12);
+  EXPECT_DOUBLE_EQ(g90.grip_width, 0.090 + 2.0 * (g90.tip_radius + kGraspGap));
+  EXPECT_NEAR(barrett_grip_width(robot.hand, g90.flexion), g90.grip_width, 1e-10);
   EXPECT_NEAR(g90.palm_distance, barrett_palm_distance(robot.hand, g90.flexion), 1e-15);
 }
 
-TEST(PowerGrasp, DefaultOpensTheGripByTheOriginalRatio) {
+TEST(PowerGrasp, DefaultOpensTheGripByTheOriginalRatioOrTheFingertipsWhicheverIsWider) {
   const RobotModel robot = make_aros(ArmSide::kRight);
   const PlannerSettings settings;  // grip_width_ratio 1.2
+  // 90 mm: 1.2 × 90 = 108 mm leaves 9 mm a side, less than the fingertips need.
   const PowerGrasp g = plan_power_grasp(robot, 0.090, settings);
-  EXPECT_NEAR(g.grip_width, 0.108, 1e-15);
-  EXPECT_NEAR(g.flexion / kDeg, 53.4, 0.05);  // = the closure for 108 mm
-  EXPECT_NEAR(barrett_grip_width(robot.hand, g.flexion), 0.108, 1e-10);
+  EXPECT_NEAR(g.grip_width, 0.090 + 2.0 * (g.tip_radius + kGraspGap), 1e-15);
+  EXPECT_NEAR(barrett_grip_width(robot.hand, g.flexion), g.grip_width, 1e-10);
+  EXPECT_LT(g.flexion / kDeg, 53.4);  // wider than the closure for 108 mm
+  // 150 mm: the ratio's 15 mm a side is more than they need.
+  EXPECT_NEAR(plan_power_grasp(robot, 0.150, settings).grip_width, 0.180, 1e-15);
+}
+
+// Regression: the closure placed the fingertips' axis points on the grip line, so the distal
+// links (10 mm radius) ended up to 8.9 mm inside a 30 mm cylinder at the grasp (random
+// stress, docs/random-scenarios.md). Now every finger sphere clears the object.
+TEST(PowerGrasp, FingerSpheresClearTheObjectAtTheGrasp) {
+  const RobotModel robot = make_aros(ArmSide::kRight);
+  const Kinematics kin(robot);
+  const std::vector<CollisionSphere> spheres = make_collision_spheres(robot, kin);
+  const PlannerSettings settings;
+  KinematicsData d = kin.make_data();
+  // Up to 120 mm: wider objects reach the knuckles (dFH < w/2 + the spread links' spheres),
+  // which the planner then keeps off with the target's pairs.
+  for (double w : {0.02, 0.03, 0.05, 0.07, 0.0922, 0.12}) {
+    const PowerGrasp g = plan_power_grasp(robot, w, settings);
+    Eigen::VectorXd q = robot.home;
+    q.tail(RobotModel::kHandJoints) = g.grasp;
+    kin.forward(q, d);
+    // The object where the grasp puts it: centred dFH ahead of the palm along z_H, a
+    // cylinder with its axis along x_H (the palm's "up"), a box with its width along y_H.
+    Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
+    X_PO.translation() = Eigen::Vector3d(0, 0, g.palm_distance);
+    Eigen::Isometry3d X_PC = X_PO;
+    X_PC.linear() = Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    const Eigen::Isometry3d& X_WP = d.X_WF[kin.palm_frame()];
+    const std::pair<Shape, Eigen::Isometry3d> objects[] = {
+        {Cylinder{w / 2, 0.3}, X_WP * X_PC}, {Box{Eigen::Vector3d(0.3, w, w)}, X_WP * X_PO}};
+    for (const auto& [shape, X_WO] : objects) {
+      double closest = 1.0;
+      for (const CollisionSphere& s : spheres) {
+        if (s.a.frame < kin.palm_frame() || s.link == "palm") continue;  // fingers only
+        closest = std::min(closest, signed_distance(shape, X_WO, sphere_center(d, s)).distance - s.radius);
+      }
+      EXPECT_GT(closest, kGraspGap - 1e-3) << "width " << w;
+      // The cylinder's closest finger sphere is the tip, kGraspGap or the ratio's opening off.
+      if (std::holds_alternative<Cylinder>(shape))
+        EXPECT_NEAR(closest, std::max(kGraspGap, (settings.grip_width_ratio - 1.0) / 2.0 * w -
+                                                     g.tip_radius),
+                    1e-3)
+            << "width " << w;
+    }
+  }
 }
 
 TEST(PowerGrasp, SpreadZeroAndAllFingersAlike) {
@@ -59,7 +112,11 @@ TEST(PowerGrasp, PreshapeAndReleaseAreWiderThanTheGrasp) {
   const PlannerSettings settings;
   for (double width : {0.04, 0.07, 0.0912, 0.12, 0.16}) {
     const PowerGrasp g = plan_power_grasp(robot, width, settings);
-    EXPECT_NEAR(g.preshape[1], g.flexion - settings.preshape_extra, 1e-15) << width;
+    // The original's pre-shape: preshape_extra wider than the closure for ratio · width.
+    const double original =
+        barrett_closure_angle(robot.hand, settings.grip_width_ratio * width, 140.0 * kDeg);
+    EXPECT_NEAR(g.preshape[1], original - settings.preshape_extra, 1e-12) << width;
+    EXPECT_LT(g.preshape[1], g.flexion - 5.0 * kDeg) << width;  // clearly wider than the grasp
     EXPECT_GT(barrett_grip_width(robot.hand, g.preshape[1]), g.grip_width) << width;
     EXPECT_TRUE(g.release.isApprox(g.preshape)) << width;
     EXPECT_TRUE(g.held().isApprox(g.grasp)) << width;
@@ -83,8 +140,8 @@ TEST(PowerGrasp, OpenedWidthIsCappedAtTheWidestOpening) {
   const GripRange range = barrett_grip_range(robot, settings);
   EXPECT_LE(range.widest, robot.hand.max_aperture);
   EXPECT_GT(range.widest, 0.25);
-  // 1.2 × 0.26 m exceeds the widest opening: the grip opens as far as it can.
-  const PowerGrasp g = plan_power_grasp(robot, 0.26, settings);
+  // 1.2 × 0.24 m exceeds the widest opening: the grip opens as far as it can.
+  const PowerGrasp g = plan_power_grasp(robot, 0.24, settings);
   EXPECT_DOUBLE_EQ(g.grip_width, range.widest);
   EXPECT_NEAR(g.flexion, robot.q_min[robot.finger_index(0)] + settings.limit_margin, 1e-9);
 }

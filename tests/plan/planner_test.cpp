@@ -108,6 +108,30 @@ TEST(Planner, TransportIntoAnApproachKeepsOneMovementUnit) {
   EXPECT_EQ(pick.measures.nmu, 1);
 }
 
+// Regression: the release opens the fingers during the place's retreat (29), which hands
+// over at full speed; the move home closes them, so (22) carried joint 8 0.915 rad past its
+// range, through its lower limit, and the move failed. The place is now planned again with
+// its retreat ending at rest, and the move from rest.
+TEST(Planner, ARetreatTheNextMovementCannotTakeOverEndsAtRest) {
+  const Problem problem = read_scenario_file(scenario("toy_vehicle"));
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << plan.movements.back().failure_reason;
+  ASSERT_EQ(plan.movements.size(), 3u);
+  const MovementResult& place = plan.movements[1];
+  EXPECT_TRUE(place.retreat_ends_at_rest);
+  ASSERT_EQ(place.phases.back().name, "retreat");
+  EXPECT_EQ(place.phases.back().trajectory.kind(), PhaseKind::kDirect);
+  EXPECT_LT(place.end_state.qd.norm(), 1e-12);
+  // The move from rest keeps every joint within its range.
+  const Phase& move = plan.movements[2].phases.front().trajectory;
+  JointSample s;
+  for (int i = 0; i <= 1000; ++i) {
+    move.evaluate(move.duration() * i / 1000, s);
+    EXPECT_TRUE((s.q.array() >= problem.robot.q_min.array() - 1e-9).all()) << i;
+    EXPECT_TRUE((s.q.array() <= problem.robot.q_max.array() + 1e-9).all()) << i;
+  }
+}
+
 TEST(Planner, MoveReachesItsTargetPose) {
   const Problem problem = read_scenario_file(scenario("move_free"));
   const Plan plan = plan_task(problem);

@@ -147,16 +147,20 @@ TEST(TargetClearances, PairsByRole) {
   int hand_spheres = 0;
   for (const CollisionSphere& s : grasping.spheres())
     hand_spheres += s.link == "palm" || (s.link.size() > 1 && s.link[0] == 'f' && std::isdigit(s.link[1]));
-  EXPECT_EQ(grasping.size(), spheres * 7 - hand_spheres);
-  int target_pairs = 0;
+  // Every sphere keeps a pair with the target: the hand's with clearance 0 (it may come near
+  // but not into it), the arm's with the target clearance.
+  EXPECT_EQ(grasping.size(), spheres * 7);
+  int target_pairs = 0, hand_pairs = 0;
   for (const ClearancePair& p : grasping.pairs()) {
     if (grasping.obstacles()[p.obstacle].kind != ObstacleKind::kTarget) continue;
     ++target_pairs;
-    EXPECT_EQ(p.clearance, settings.target_clearance);
     const std::string& link = grasping.spheres()[p.sphere].link;
-    EXPECT_TRUE(link == "upper_arm" || link == "forearm" || link == "hand_body") << link;
+    const bool arm = link == "upper_arm" || link == "forearm" || link == "hand_body";
+    EXPECT_EQ(p.clearance, arm ? settings.target_clearance : 0.0) << link;
+    hand_pairs += !arm;
   }
-  EXPECT_EQ(target_pairs, spheres - hand_spheres);
+  EXPECT_EQ(target_pairs, spheres);
+  EXPECT_EQ(hand_pairs, hand_spheres);
 
   // Carrying the juice, resting it on the table: it is no obstacle, its spheres skip the table.
   TargetClearanceSpec place;
@@ -490,11 +494,20 @@ TEST(SolveTargetPosture, PairsFarFromTheStartJoinWhenTheAnswerComesNear) {
   EXPECT_GE(r.rounds, 2);
   EXPECT_GE(r.check.min_clearance, -1e-6);
   EXPECT_GT(r.record.objective, free.record.objective) << "the detour costs something";
-  // Independently: every pair of the request holds at the answer.
+  // Independently: every pair of the request holds at the answer, with the margin — also
+  // the pairs left out of the solves (regression: they were only required to be ≥ 0, and a
+  // transport ended 3.6 mm off the torso with a 9.8 mm margin asked for).
   Eigen::VectorXd g(request.clearances.size());
   kin.forward(*r.posture, data);
   request.clearances.evaluate(data, g);
-  EXPECT_GE(g.minCoeff(), -1e-6);
+  EXPECT_GE(g.minCoeff(), settings.target_clearance_margin - 1e-6);
+  PlannerSettings wide = settings;
+  wide.target_clearance_margin = 0.02;
+  const TargetPostureResult w = solve_target_posture(reach_request(robot, scene, wide), wide);
+  ASSERT_TRUE(w.ok()) << w.message;
+  kin.forward(*w.posture, data);
+  request.clearances.evaluate(data, g);
+  EXPECT_GE(g.minCoeff(), wide.target_clearance_margin - 1e-6);
 }
 
 // The drink task's pick: a horizontal power grasp of the juice bottle (z_H ≈ −x, x_H ≈ +z).

@@ -60,7 +60,8 @@ class HostileInput : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           ("hump_hostile_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("hump_hostile_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "out");
   }
@@ -111,7 +112,8 @@ TEST_F(HostileInput, EveryCorpusFileExitsWith2WithALocatedMessageAndWritesNothin
     EXPECT_GE(line, 1) << name;
     EXPECT_GE(column, 1) << name;
     // The message is text: no control characters or bytes of a binary file echoed.
-    for (unsigned char ch : r.out) EXPECT_TRUE(ch == '\n' || (ch >= 0x20 && ch < 0x7f) || ch >= 0x80) << name;
+    for (unsigned char ch : r.out)
+      EXPECT_TRUE(ch == '\n' || (ch >= 0x20 && ch < 0x7f) || ch >= 0x80) << name;
     EXPECT_EQ(files_left(), 0) << name << ": left files in the output folder";
   }
   EXPECT_GE(files, 90);
@@ -120,7 +122,8 @@ TEST_F(HostileInput, EveryCorpusFileExitsWith2WithALocatedMessageAndWritesNothin
 // A well-formed task whose place is 2.5 m from the shoulder: planned, explained, exit 3, and
 // the result is written whole (valid JSON with the failure).
 TEST_F(HostileInput, TargetOutOfReachExitsWith3AndWritesTheWholeResult) {
-  const fs::path scenario = fs::path(HUMP_SOURCE_DIR) / "tests/data/infeasible/target_out_of_reach.yaml";
+  const fs::path scenario =
+      fs::path(HUMP_SOURCE_DIR) / "tests/data/infeasible/target_out_of_reach.yaml";
   const CliRun r = plan(scenario);
   EXPECT_EQ(r.exit_code, 3) << r.out;
   std::ifstream in(dir_ / "out/result.json");
@@ -168,6 +171,18 @@ TEST_F(HostileInput, HugeFieldNameGivesAShortMessageQuickly) {
 
 // --- objects inside the robot's body (the scenario reader's check, exit 2) ---
 
+// The check raises no false alarm on the project's own scenarios.
+TEST(ObjectInBody, EveryExampleAndTestScenarioStillReads) {
+  int files = 0;
+  for (const char* dir : {"examples/scenarios", "tests/data/scenarios", "tests/stress/data"})
+    for (const auto& entry : fs::recursive_directory_iterator(fs::path(HUMP_SOURCE_DIR) / dir)) {
+      if (entry.path().extension() != ".yaml") continue;
+      ++files;
+      EXPECT_NO_THROW(read_scenario_file(entry.path().string())) << entry.path();
+    }
+  EXPECT_GE(files, 8);
+}
+
 // The scenario with one extra object (inline YAML, mm), read from text.
 void read_with_object(const std::string& object) {
   const std::string text = "units: {length: mm, angle: deg}\nrobot: {file: \"" +
@@ -187,16 +202,26 @@ std::string body_error(const std::string& object) {
 
 // ARoS's torso: centre (0, 0, 1203) mm, size 156.5 × 506 × 750.1 mm; front face x = -78.25.
 TEST(ObjectInBody, TouchingIsAllowedOverlappingIsNot) {
-  EXPECT_EQ(body_error("{name: b, position: [-128.25, 0, 1100], shape: {type: box, size: [100, 100, 100]}}"), "");
-  EXPECT_NE(body_error("{name: b, position: [-127.25, 0, 1100], shape: {type: box, size: [100, 100, 100]}}")
-                .find("body.yaml:4:5: objects[0]: found the object \"b\" overlapping the robot's body box \"torso\""),
-            std::string::npos);
+  EXPECT_EQ(
+      body_error(
+          "{name: b, position: [-128.25, 0, 1100], shape: {type: box, size: [100, 100, 100]}}"),
+      "");
+  EXPECT_NE(
+      body_error(
+          "{name: b, position: [-127.25, 0, 1100], shape: {type: box, size: [100, 100, 100]}}")
+          .find("body.yaml:4:5: objects[0]: found the object \"b\" overlapping the robot's body "
+                "box \"torso\""),
+      std::string::npos);
 }
 
 TEST(ObjectInBody, RotatedBoxCornerIsFound) {
   // A cube turned 45° about z: its corner reaches 50·√2 = 70.71 mm in front of its centre.
-  EXPECT_EQ(body_error("{name: b, position: [-149.96, 0, 1100], euler_zyx: [45, 0, 0], shape: {type: box, size: [100, 100, 100]}}"), "");
-  EXPECT_NE(body_error("{name: b, position: [-147.96, 0, 1100], euler_zyx: [45, 0, 0], shape: {type: box, size: [100, 100, 100]}}"), "");
+  EXPECT_EQ(body_error("{name: b, position: [-149.96, 0, 1100], euler_zyx: [45, 0, 0], shape: "
+                       "{type: box, size: [100, 100, 100]}}"),
+            "");
+  EXPECT_NE(body_error("{name: b, position: [-147.96, 0, 1100], euler_zyx: [45, 0, 0], shape: "
+                       "{type: box, size: [100, 100, 100]}}"),
+            "");
 }
 
 TEST(ObjectInBody, SpheresAndCylindersAreMeasuredOnTheirTrueShape) {
@@ -211,19 +236,26 @@ TEST(ObjectInBody, SpheresAndCylindersAreMeasuredOnTheirTrueShape) {
   EXPECT_EQ(body_error(sphere(1.0)), "");
   EXPECT_NE(body_error(sphere(-1.0)), "");
   // A standing cylinder whose side touches the front face; then 1 mm into it.
-  EXPECT_EQ(body_error("{name: c, position: [-98.25, 0, 1100], shape: {type: cylinder, radius: 20, height: 100}}"), "");
-  EXPECT_NE(body_error("{name: c, position: [-97.25, 0, 1100], shape: {type: cylinder, radius: 20, height: 100}}"), "");
+  EXPECT_EQ(body_error("{name: c, position: [-98.25, 0, 1100], shape: {type: cylinder, radius: 20, "
+                       "height: 100}}"),
+            "");
+  EXPECT_NE(body_error("{name: c, position: [-97.25, 0, 1100], shape: {type: cylinder, radius: 20, "
+                       "height: 100}}"),
+            "");
 }
 
 TEST_F(HostileInput, ObjectOfASceneFileInTheBodyIsReportedAtSceneFile) {
   write(dir_ / "scene.yaml",
-        "units: {length: mm}\nobjects:\n  - {name: crate, position: [0, 0, 1100], shape: {type: box, size: [100, 100, 100]}}\n");
+        "units: {length: mm}\nobjects:\n  - {name: crate, position: [0, 0, 1100], shape: {type: "
+        "box, size: [100, 100, 100]}}\n");
   write(dir_ / "scenario.yaml", "robot: {file: \"" + kRobotFile.string() +
-                                    "\", arm: right}\nscene: {file: scene.yaml}\ntask: [{name: home, type: move, posture: home}]\n");
+                                    "\", arm: right}\nscene: {file: scene.yaml}\ntask: [{name: "
+                                    "home, type: move, posture: home}]\n");
   const CliRun r = plan(dir_ / "scenario.yaml");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_TRUE(r.out.starts_with("error: " + (dir_ / "scenario.yaml").string() +
-                                ":2:8: scene: found the object \"crate\" overlapping the robot's body box \"torso\""))
+  EXPECT_TRUE(r.out.starts_with(
+      "error: " + (dir_ / "scenario.yaml").string() +
+      ":2:8: scene: found the object \"crate\" overlapping the robot's body box \"torso\""))
       << r.out;
   EXPECT_EQ(files_left(), 0);
 }

@@ -5,7 +5,7 @@
 // wall-time bound. Prints the success rate, the failure reasons and the time distribution
 // (docs/random-scenarios.md).
 //   HUMP_PROPERTY_CASES (default 100) scenarios, HUMP_PROPERTY_SEED (default 7),
-//   HUMP_STRESS_MOVEMENTS (default 1: the pick only; the slow run plans all 3),
+//   HUMP_STRESS_MOVEMENTS (default 3, the whole pick → place → home task; 1 plans the pick only),
 //   HUMP_STRESS_DUMP=DIR writes the scenario file of every case that fails a check, or whose
 //   plan fails, to DIR/case_<i>.yaml (robot path absolute): a reproducer for `hump plan`.
 #include <gtest/gtest.h>
@@ -13,9 +13,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <iostream>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -107,7 +107,7 @@ double percentile(std::vector<double> v, double p) {
 TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
   const int cases = test::property_cases(100);
   const unsigned seed = test::property_seed(7);
-  const int movements = static_cast<int>(test::property_env("HUMP_STRESS_MOVEMENTS", 1));
+  const int movements = static_cast<int>(test::property_env("HUMP_STRESS_MOVEMENTS", 3));
   RandomScenarioOptions options;
   options.robot_file = std::string(HUMP_SOURCE_DIR) + "/robots/aros.yaml";
 
@@ -172,7 +172,8 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
             << " draws\n";
   for (const auto& [name, n] : ok_by_movement)
     std::cout << "[ stress ] ok " << name << ": " << n << "\n";
-  for (const auto& [kind, n] : failures) std::cout << "[ stress ] failed " << kind << ": " << n << "\n";
+  for (const auto& [kind, n] : failures)
+    std::cout << "[ stress ] failed " << kind << ": " << n << "\n";
   const auto times = [](const char* what, const std::vector<double>& v) {
     std::cout << "[ stress ] " << what << " ms: median " << percentile(v, 0.5) << ", p90 "
               << percentile(v, 0.9) << ", max " << percentile(v, 1.0) << "\n";

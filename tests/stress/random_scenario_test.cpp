@@ -2,6 +2,8 @@
 // same bytes; the files read back; what a scenario promises (1–6 objects on the table, none
 // overlapping another or the table, a graspable object in the arm's reach, a free place,
 // pick → place → home on the arm asked for), checked with the scene's exact distances.
+#include "hump/gen/random_scenario.hpp"
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -13,7 +15,6 @@
 #include <set>
 #include <sstream>
 
-#include "hump/gen/random_scenario.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/hand_posture.hpp"
@@ -161,7 +162,9 @@ TEST(RandomScenario, ScenesHoldWhatTheDocsPromise) {
       const double bottom = o.X_WO.translation().z() - height(o.shape) / 2;
       EXPECT_NEAR(bottom - top, 0.002, 1e-4) << o.name;  // resting 2 mm above the top
       for (const Eigen::Vector3d& q : footprint_ring(o, top + 0.001))
-        EXPECT_LT(signed_distance(table.shape, table.X_WO, q - Eigen::Vector3d(0, 0, 0.002)).distance, 0.0)
+        EXPECT_LT(
+            signed_distance(table.shape, table.X_WO, q - Eigen::Vector3d(0, 0, 0.002)).distance,
+            0.0)
             << o.name << " overhangs the table";
     }
     // No two objects overlap: every footprint boundary point of each is outside the other.
@@ -256,7 +259,8 @@ TEST(RandomCli, BadArgumentsExitWith2AndWriteNothing) {
   EXPECT_EQ(r.exit_code, 2) << r.out;
   r = run_cli("random --seed 1 --robot no/such.yaml --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--robot: found no robot file \"no/such.yaml\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--robot: found no robot file \"no/such.yaml\""), std::string::npos)
+      << r.out;
   EXPECT_FALSE(fs::exists(dir));
 }
 

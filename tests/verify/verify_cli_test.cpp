@@ -1,6 +1,8 @@
 // `hump verify` end to end (the binary at HUMP_CLI_PATH): exit 0 and a JSON report for a clean
 // plan, 4 when the scenario puts an obstacle in the planned path, 2 for malformed results and
 // for a result of another scenario, with the file and the key in the message.
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -65,7 +67,8 @@ struct Fixture {
 const Fixture& fixture() {
   static const Fixture f = [] {
     Fixture x;
-    x.dir = fs::temp_directory_path() / "hump_verify_cli_test";
+    // One folder per process: ctest runs each test in its own process, in parallel.
+    x.dir = fs::temp_directory_path() / ("hump_verify_cli_test_" + std::to_string(::getpid()));
     fs::remove_all(x.dir);
     fs::create_directories(x.dir);
     x.problem = read_scenario_file(example("move_free"));

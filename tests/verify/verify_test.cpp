@@ -123,13 +123,14 @@ TEST(VerifyExamples, PickPlaceReportsItsGraspContactsAsIntended) {
 }
 
 TEST(VerifyExamples, ATouchingGraspIsAllowed) {
-  // The bottle 2 mm wider than planned (the grasp width kept): the fingers now press into it
+  // The bottle 12 mm wider than planned (the grasp width kept; the fingers keep ~4.6 mm off
+  // it as planned): the fingers now press ~1.4 mm into it
   // at the grasp, which is what a grasp does.
   Planned p = planned("pick_place_move");
   bool found = false;
   for (Object& o : p.problem.scene.objects)
     if (o.name == "bottle") {
-      std::get<Cylinder>(o.shape).radius += 0.002;
+      std::get<Cylinder>(o.shape).radius += 0.006;
       found = true;
     }
   ASSERT_TRUE(found);
@@ -153,15 +154,20 @@ TEST(VerifyExamples, ATouchingGraspIsAllowed) {
   EXPECT_TRUE(r.movements[0].phases[2].clean()) << joined(r.violations());
 }
 
-TEST(VerifyExamples, DrinkPickIsCleanButForItsFingersCrossingTheBottle) {
-  // Known finding: the published approach (160 mm along (0, .707, .707) of the grasp frame)
-  // moves the hand sideways along the fingers' closing direction, and F1/F2 cut up to ~14 mm
-  // into the juice bottle before the grasp (docs/verify.md). Anything else would be new.
+// Regression: with the approach printed in the paper read along y_G (the fingers' closing
+// direction) and the planner skipping finger–target pairs, F1/F2 cut 14.6 mm into the bottle
+// during the approach; the grasp also left the distal links inside small objects. Now the
+// approach descends (drink_pick.yaml), the fingers keep clearance 0 from the target in the
+// planner's model and the grip opens for the fingertips: the pick is clean on true geometry.
+TEST(VerifyExamples, DrinkPickIsClean) {
   const Planned& p = planned("drink_pick");
   ASSERT_TRUE(p.plan.ok());
   const VerifyReport r = verify_plan(p.problem, p.plan);
-  for (const std::string& v : r.violations())
-    EXPECT_EQ(v.rfind("pick_juice / approach: contact (grasp)", 0), 0u) << v;
+  EXPECT_TRUE(r.violations().empty()) << joined(r.violations());
+  // The fingers end off the bottle at the grasp: the allowed contact is a gap, no depth.
+  for (const PhaseReport& ph : r.movements[0].phases)
+    for (const IntendedContact& c : ph.contacts)
+      if (c.reason == "grasp") EXPECT_GT(c.reference, 0.0) << c.part;
   // The task ends in the retreat's motion: a stop the task asks for, allowed.
   EXPECT_EQ(r.task_end.stop, "task end");
   EXPECT_GT(r.task_end.velocity, 1e-3);

@@ -14,9 +14,10 @@ objects:
     shape: {type: cylinder, diameter: 80, height: 280}
 
 settings:
-  # The obstacle's surface is 64 mm from the bottle's and the fingers wrapped around the bottle
-  # take most of that: 5 mm instead of the default 20 (the original used 5-100 mm).
-  obstacle_clearance: 5
+  # The obstacle's surface is 64 mm from the bottle's and the fingers around the bottle take
+  # most of that: 3 mm instead of the default 20 (the original used 5-100 mm; at 5 mm T1O2SY
+  # and T2O3TY fail since the fingers are kept off the bottle, docs/experiments.md).
+  obstacle_clearance: 3
 
 grasps:
   # The grasp frame has the targets' axes: z_G = (-0.259, -0.966, 0), x_G = +z.

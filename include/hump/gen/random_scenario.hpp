@@ -21,7 +21,7 @@ struct RandomScenarioOptions {
   std::string robot_file;
   /// The folder the scenario is read from (where `hump random` writes it); "" = current.
   std::string base_dir;
-  int min_objects = 1;     ///< objects on the table, the picked one included (1…6)
+  int min_objects = 1;  ///< objects on the table, the picked one included (1…6)
   int max_objects = 6;
   int max_attempts = 400;  ///< scenes drawn before giving up (std::runtime_error)
 };

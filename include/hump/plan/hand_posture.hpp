@@ -16,21 +16,29 @@
 
 namespace hump {
 
+/// Gap (m) the finger spheres keep from the object at the grasp, at least: above the target
+/// posture's clearance margin plus its position tolerance (1 mm each by default).
+inline constexpr double kGraspGap = 0.003;
+
 /// A power grasp of an object of a given width and the hand postures around it.
 ///
 /// Rule: spread 0, so F3 (the middle finger) opposes F1 and F2, which stand side by side along
 /// the palm's x; the fingers close along the palm's y. All three proximal joints take the
 /// same flexion, the closure angle of the Barrett equation for `grip_width`, where
-///   grip_width = min(grip_width_ratio · object_width, widest opening of the hand)
-/// (the original: ratio 1.2). The fingertips then lie on the object's widest line, opened by
-/// (ratio − 1)/2 · object_width on each side; the hand's controller closes the last bit.
+///   grip_width = min(max(grip_width_ratio · object_width,
+///                        object_width + 2 · (tip_radius + kGraspGap)), widest opening)
+/// (the original: ratio 1.2, without the second term). The equation places the fingertips'
+/// axis points; the second term keeps their covering spheres (tip_radius,
+/// fingertip_cover_radius), and so the true fingers, at least kGraspGap off the object's
+/// widest line on each side; the hand's controller closes the last bit.
 struct PowerGrasp {
   double object_width = 0.0;   ///< m, across the fingers (along the palm's y)
   double grip_width = 0.0;     ///< m, the opposite-finger distance the closure is solved for
+  double tip_radius = 0.0;     ///< m, the fingertips' covering-sphere radius (fingertip_cover_radius)
   double flexion = 0.0;        ///< rad, every finger's proximal flexion at the grasp
   double palm_distance = 0.0;  ///< dFH (m): palm point to the grasp point along z_H
   Eigen::VectorXd grasp;       ///< hand posture at the grasp (size 4, rad)
-  Eigen::VectorXd preshape;    ///< before the grasp: `preshape_extra` more aperture (size 4)
+  Eigen::VectorXd preshape;    ///< before the grasp: the original's pre-shape (size 4), below
   Eigen::VectorXd release;     ///< after a release: the same extra aperture as the pre-shape
   /// While carrying the hand does not move: the held posture is the grasp posture.
   const Eigen::VectorXd& held() const { return grasp; }
@@ -38,14 +46,19 @@ struct PowerGrasp {
 
 /// The power grasp of an object `object_width` m wide with the robot's hand, with
 /// settings.grip_width_ratio and settings.preshape_extra. Finger flexions stay within the
-/// finger limits shrunk by settings.limit_margin; the pre-shape and the release are the grasp
-/// flexion minus preshape_extra, clamped at that lower bound (a wider aperture, never a
-/// narrower one). Spread is 0, clamped into its limits.
+/// finger limits shrunk by settings.limit_margin; the pre-shape and the release are the
+/// original's: the closure flexion for grip_width_ratio · width (without the fingertips)
+/// minus preshape_extra, never narrower than the grasp, clamped at that lower bound. Spread
+/// is 0, clamped into its limits.
 /// Throws std::invalid_argument for a width ≤ 0 or non-finite, and std::domain_error (message
 /// with the width and the hand's range, in m) when the object is wider than the hand opens or
 /// too narrow for the fingers to close on.
 PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
                             const PlannerSettings& settings);
+
+/// Largest covering-sphere radius (m) of the capsules that end at a fingertip (the planner's
+/// collision model, robot/collision.hpp).
+double fingertip_cover_radius(const RobotModel& robot);
 
 /// The hand's grip range (m): the opposite-finger distance at the smallest and the largest
 /// allowed flexion (limits shrunk by settings.limit_margin), the widest capped at max_aperture.

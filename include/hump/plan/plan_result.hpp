@@ -63,6 +63,9 @@ struct MovementResult {
   /// The same over every phase, retreat included.
   Measures measures_all_phases;
   JointState end_state;    ///< where the next movement starts
+  /// The retreat is the rest-to-rest direct movement (22), not (29): the next movement could
+  /// not take over (29)'s end velocity (planner.cpp, handoff_overshoot).
+  bool retreat_ends_at_rest = false;
 };
 
 struct Plan {

@@ -41,6 +41,9 @@ struct PlannerSettings {
   /// hand's maximum aperture).
   double preshape_extra = 15.0 * std::numbers::pi / 180.0;
   double grip_width_ratio = 1.2;
+  /// A transport that inherits a retreat's end velocity may overshoot a joint's range by at
+  /// most this much (rad) beyond the same movement from rest; else the retreat ends at rest.
+  double handoff_overshoot = std::numbers::pi / 180.0;
   /// Dense check after planning: samples per planner step (≥ 10).
   int dense_check_factor = 10;
   /// Solver settings per NLP kind (the original's IPOPT: tol 1e-6 / 1e-3, acceptable 1e-3 /
@@ -50,8 +53,12 @@ struct PlannerSettings {
   /// (docs/performance.md).
   SolverOptions target_solver = {.backend = SolverBackend::kDense, .tolerance = 1e-6,
                                  .acceptable_tolerance = 1e-3};
+  /// Bounce solves stop by iterations, not wall time, so a plan does not depend on the
+  /// machine's load (a 10 s limit made T2O3TY plan alone and fail beside other processes);
+  /// the wall time stays as a guard against a hang.
   SolverOptions bounce_solver = {.backend = SolverBackend::kIpopt, .tolerance = 1e-3,
-                                 .acceptable_tolerance = 1e-2};
+                                 .acceptable_tolerance = 1e-2, .max_iterations = 1000,
+                                 .max_wall_time = 120.0};
 };
 
 }  // namespace hump

@@ -45,7 +45,8 @@ struct TargetClearanceSpec {
   /// The object about to be grasped: its pairs keep settings.target_clearance. Empty: none.
   std::string target_object;
   /// The posture grasps the target: palm and finger spheres (frames at or beyond the palm)
-  /// skip it; the wrist, forearm and upper arm still keep the target clearance.
+  /// keep clearance 0 from it (no penetration of the planner's conservative model); the wrist,
+  /// forearm and upper arm still keep the target clearance.
   bool grasping_target = false;
   /// An object held in the hand: left out of the obstacles; `held_spheres` (fixed in the palm
   /// frame, e.g. from cover_held_object) are added to the robot's and clear everything else.

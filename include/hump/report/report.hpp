@@ -2,7 +2,9 @@
 // hand path — position (x, y, z) and speed against time for the whole task and for each
 // movement, phases shaded and stops marked; for every pick followed by a place (the obstacle
 // study's analysed stretch) the transport and lift/descend speed components and the hand
-// torsion — and a table of measures per movement beside the paper's published values.
+// torsion — and a table of measures per movement beside the paper's published values. The
+// viewer page of the same result goes into the folder's viewer/ (report/viewer_page.hpp) and
+// each movement links to it at that movement (viewer/index.html#movement=N).
 // `hump plan SCENARIO --report DIR` and `hump experiments` write it; docs/experiments.md.
 //
 // The figures sample the closed forms densely (report/hand_samples.hpp), not the planner's
@@ -34,6 +36,9 @@ struct ReportOptions {
   double sample_rate_hz = 1000.0;
   /// Write the measured solve times; false writes none (for byte-for-byte comparisons).
   bool wall_clock = true;
+  /// The viewer bundle copied into viewer/; empty: viewer_bundle_dir(). When it holds no built
+  /// bundle the report is written without viewer/ and says how to get it instead of linking.
+  std::string viewer_bundle;
 };
 
 /// One figure: the file it is written to (inside the report folder), its caption, the plot.
@@ -69,6 +74,8 @@ struct Report {
   std::vector<ReportFigure> figures;  ///< each written as figure.file
   std::vector<AvoidanceAnalysis> avoidance;
   std::string result_json;  ///< result.json (io/result_json.hpp)
+  /// The viewer page of result_json (paths under "viewer/"); empty when no bundle was built.
+  std::vector<std::pair<std::string, std::string>> viewer_files;
 };
 
 /// The analysis of the pick `movement` and the place after it; throws std::invalid_argument
@@ -80,9 +87,9 @@ AvoidanceAnalysis analyse_avoidance(const RobotModel& robot, const Plan& plan, i
 /// their reason and have no figures).
 Report build_report(const Problem& problem, const Plan& plan, const ReportOptions& options = {});
 
-/// Writes the report into folder `dir`: index.html, every figure, result.json. All files or
-/// none: they are written into a fresh folder beside `dir`, which then replaces `dir` (an
-/// existing `dir` is replaced as a whole). Throws std::runtime_error naming the path when
+/// Writes the report into folder `dir`: index.html, every figure, result.json, viewer/. All
+/// files or none: they are written into a fresh folder beside `dir`, which then replaces `dir`
+/// (an existing `dir` is replaced as a whole). Throws std::runtime_error naming the path when
 /// something cannot be written; `dir` is then left as it was.
 void write_report(const std::string& dir, const Report& report);
 
@@ -107,6 +114,7 @@ struct ExperimentSummary {
   const PaperExperiment* experiment = nullptr;
   std::string folder;    ///< report folder, relative to the index page
   bool planned = false;  ///< every movement planned
+  bool viewer = false;   ///< the report holds the viewer page (folder/viewer/index.html)
   std::vector<MovementSummary> movements;
   double solve_ms = 0.0;
   /// Obstacle study: the analysis of the pick → place stretch, when both planned.
@@ -117,8 +125,8 @@ struct ExperimentSummary {
 ExperimentSummary summarize(const PaperExperiment& experiment, const std::string& folder,
                             const Plan& plan, const Report& report);
 
-/// The experiments' index page: one row per experiment with a link to its report, our
-/// numbers beside the paper's, and the machine it ran on.
+/// The experiments' index page: one row per experiment with a link to its report (and to each
+/// movement in its viewer page), our numbers beside the paper's, and the machine it ran on.
 std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock);
 
 /// "AMD EPYC (2 cores)" from /proc/cpuinfo, or "unknown machine".

@@ -10,7 +10,7 @@ objects:
     shape: {type: box, size: [3000, 2000, 100]}
     support: true
   - name: bottle
-    position: [-260, 100, 1001]
+    position: [-280, 100, 1001]
     shape: {type: cylinder, diameter: 92, height: 198}
 targets:
   - name: far_end

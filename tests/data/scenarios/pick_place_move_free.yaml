@@ -7,13 +7,15 @@ start_posture: home
 
 objects:
   - name: bottle        # ~ 91 x 92 x 198 mm, free-standing: no table, no obstacle
-    position: [-260, 100, 1001]
+    # 20 mm further out than the obstacle study's: from x = -260 the 100 mm approach starts so
+    # near the torso that F3, opened for the pre-shape, comes within the body clearance.
+    position: [-280, 100, 1001]
     shape: {type: cylinder, diameter: 92, height: 198}
 
 targets:
   # 30 cm straight ahead of the bottle; axes x_t = (0, 0, 1), z_t = (-0.259, -0.966, 0).
   - name: T1
-    position: [-560, 100, 1001]
+    position: [-580, 100, 1001]
     euler_zyx: [75, -90, 0]
 
 grasps:

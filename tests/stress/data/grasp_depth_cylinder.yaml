@@ -1,3 +1,5 @@
+# Reproducer (docs/random-scenarios.md, "What verify finds"): 60 mm cylinder; F3's distal capsule 6.4 mm inside it at the grasp (verify).
+# Dumped by HUMP_STRESS_DUMP from an earlier generator (the left hand then had x_G up too).
 # Random scenario (hump random; docs/random-scenarios.md): seed 8170032527140402033, right arm, 1 objects.
 # Pick cylinder_1, place it at place_spot, move home.
 units: {length: mm, angle: deg}

@@ -1,3 +1,5 @@
+# Reproducer (docs/random-scenarios.md, "What verify finds"): pick transport overshoots q2's -95 deg limit between the planner's samples (verify).
+# Dumped by HUMP_STRESS_DUMP from an earlier generator (the left hand then had x_G up too).
 # Random scenario (hump random; docs/random-scenarios.md): seed 14817196703094701840, left arm, 3 objects.
 # Pick box_1, place it at place_spot, move home.
 units: {length: mm, angle: deg}

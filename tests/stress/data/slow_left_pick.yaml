@@ -1,3 +1,5 @@
+# Reproducer (docs/random-scenarios.md, "What verify finds"): left-arm pick whose bounce solve hits the 10 s wall-clock limit (21 s plan; was 75 s).
+# Dumped by HUMP_STRESS_DUMP from an earlier generator (the left hand then had x_G up too).
 # Random scenario (hump random; docs/random-scenarios.md): seed 6558703651643057561, left arm, 2 objects.
 # Pick cylinder_1, place it at place_spot, move home.
 units: {length: mm, angle: deg}

@@ -9,6 +9,7 @@ import { execFileSync, spawn } from 'node:child_process';
 import { cpSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { get } from 'node:http';
 import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 import { decodePng, differingFraction, luminanceVariance } from './png.mjs';
 
@@ -194,6 +195,37 @@ test('a malformed result shows a readable error on the page', { timeout: 60000 }
   rmSync(join(dir, 'result-data.js'));
   const { page } = await open(fileUrl(dir));
   assert.match(await page.locator('#error').textContent(), /No result data: result-data\.js is missing/);
+  await page.close();
+});
+
+test('each movement of a report opens the viewer at that movement', { timeout: 60000 }, async () => {
+  // `hump plan --report` puts the viewer page into the report's viewer/ (docs/experiments.md).
+  const scenario = fileURLToPath(new URL('../../../examples/scenarios/pick_place_move.yaml', import.meta.url));
+  const dir = join(scratch, 'report');
+  execFileSync(cli, ['plan', scenario, '--report', dir, '-q']);
+  const result = JSON.parse(readFileSync(join(dir, 'result.json'), 'utf8'));
+  const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+  const errors = [];
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(`file://${join(dir, 'index.html')}`);
+  const links = page.locator('a.viewer');
+  assert.equal(await links.count(), result.movements.length);
+  for (let i = 0; i < result.movements.length; ++i)
+    assert.equal(await links.nth(i).getAttribute('href'), `viewer/index.html#movement=${i}`);
+  // Follow the second movement's link as a reader does.
+  const m = 1;
+  await links.nth(m).click();
+  await page.waitForURL(/\/viewer\/index\.html#movement=1$/);
+  await page.waitForFunction(() => window.humpViewer && (window.humpViewer.ready || window.humpViewer.error),
+    null, { timeout: 20000 });
+  assert.equal(await page.evaluate(() => window.humpViewer.error), null);
+  assert.equal(await page.locator('#scope').inputValue(), String(m));
+  const range = await page.evaluate(() => window.humpViewer.range);
+  const mv = result.movements[m];
+  assert.ok(Math.abs(range[0] - mv.start_time) < 1e-9 && Math.abs(range[1] - (mv.start_time + mv.duration)) < 1e-9,
+    `range ${range} for movement ${m} (${mv.name})`);
+  assert.deepEqual(errors, []);
   await page.close();
 });
 
