@@ -1,19 +1,25 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# hump_add_test(NAME <name> LABEL <unit|property|slow> SOURCES <files...>)
-# One executable per call; every GoogleTest case becomes a CTest test with the label.
+# hump_add_test(NAME <name> LABEL <unit|property|slow> [TIMEOUT <s>] SOURCES <files...>)
+# One executable per call; every GoogleTest case becomes a CTest test with the label (and the
+# timeout, which overrides ctest --timeout).
 function(hump_add_test)
-  cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES" ${ARGN})
+  cmake_parse_arguments(T "" "NAME;LABEL;TIMEOUT" "SOURCES" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE hump::hump hump_warnings GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
     HUMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HUMP_CLI_PATH="$<TARGET_FILE:hump_cli>")
-  gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  if(T_TIMEOUT)
+    gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+                         DISCOVERY_TIMEOUT 60)
+  else()
+    gtest_discover_tests(${T_NAME} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
-foreach(module robot scene trajectory metrics io solve plan cli viewer stress report experiments verify)
+foreach(module robot scene trajectory metrics io solve plan cli viewer stress report experiments verify baselines)
   add_subdirectory(${module})
 endforeach()
 

@@ -43,6 +43,7 @@ const std::vector<std::string_view> kSettingsKeys = {"lambda",
                                                      "body_clearance",
                                                      "target_clearance",
                                                      "target_clearance_fade",
+                                                     "self_clearance",
                                                      "limit_margin",
                                                      "n_min",
                                                      "n_max",
@@ -253,6 +254,7 @@ PlannerSettings read_settings(const YamlNode& node, const RobotModel& robot) {
   s.target_clearance = node.number_or("target_clearance", kClearanceSpec, s.target_clearance);
   s.target_clearance_fade =
       node.number_or("target_clearance_fade", kFractionSpec, s.target_clearance_fade);
+  s.self_clearance = node.number_or("self_clearance", kClearanceSpec, s.self_clearance);
   if (const std::optional<YamlNode> v = node.find("limit_margin")) {
     s.limit_margin = v->number(kNonNegativeAngleSpec);
     // Some posture must fit inside every joint's shrunken range.

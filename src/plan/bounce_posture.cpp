@@ -366,7 +366,8 @@ void BouncePostureProblem::screen() {
     }
     for (int k = 0; k < n_pairs; ++k) {
       const ClearancePair& p = clearances_.pairs()[k];
-      if (!pair_active(p, tau_[j])) continue;
+      // Self pairs (hand / upper arm) are left to the dense check of the composite.
+      if (p.self() || !pair_active(p, tau_[j])) continue;
       ++candidates_;
       const double g =
           pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
@@ -599,7 +600,7 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
     kin.forward(q, data);
     for (int k = 0; k < set.size(); ++k) {
       const ClearancePair& p = set.pairs()[k];
-      if (!pair_active(p, problem.tau(j))) continue;
+      if (p.self() || !pair_active(p, problem.tau(j))) continue;
       const double g = pair_clearance(set, k, sphere_center(data, set.spheres()[p.sphere]));
       if (g < out.min_clearance) {
         out.min_clearance = g;

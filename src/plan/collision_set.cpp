@@ -85,6 +85,12 @@ void ClearanceSet::evaluate(const KinematicsData& data, Eigen::Ref<Eigen::Vector
   for (int k = 0; k < size(); ++k) {
     const ClearancePair& p = pairs_[k];
     const CollisionSphere& s = spheres_[p.sphere];
+    if (p.self()) {
+      const CollisionSphere& t = spheres_[p.other_sphere];
+      g[k] = (sphere_center(data, s) - sphere_center(data, t)).norm() - s.radius - t.radius -
+             p.clearance;
+      continue;
+    }
     const Obstacle& o = obstacles_[p.obstacle];
     g[k] = signed_distance(o.shape, o.X_WO, sphere_center(data, s)).distance - s.radius -
            p.clearance;
@@ -93,10 +99,22 @@ void ClearanceSet::evaluate(const KinematicsData& data, Eigen::Ref<Eigen::Vector
 
 void ClearanceSet::evaluate(const Kinematics& kin, const KinematicsData& data,
                             Eigen::Ref<Eigen::VectorXd> g, Eigen::Ref<Eigen::MatrixXd> J) const {
-  Eigen::Matrix3Xd Js(3, kin.dof());
+  Eigen::Matrix3Xd Js(3, kin.dof()), Jt(3, kin.dof());
   for (int k = 0; k < size(); ++k) {
     const ClearancePair& p = pairs_[k];
     const CollisionSphere& s = spheres_[p.sphere];
+    if (p.self()) {
+      const CollisionSphere& t = spheres_[p.other_sphere];
+      const Eigen::Vector3d d = sphere_center(data, s) - sphere_center(data, t);
+      const double n = d.norm();
+      g[k] = n - s.radius - t.radius - p.clearance;
+      sphere_jacobian(kin, data, s, Js);
+      sphere_jacobian(kin, data, t, Jt);
+      // At coincident centres any unit direction is a subgradient.
+      const Eigen::Vector3d u = n > 1e-12 ? Eigen::Vector3d(d / n) : Eigen::Vector3d::UnitZ();
+      J.row(k) = u.transpose() * (Js - Jt);
+      continue;
+    }
     const Obstacle& o = obstacles_[p.obstacle];
     const SignedDistance sd = signed_distance(o.shape, o.X_WO, sphere_center(data, s));
     g[k] = sd.distance - s.radius - p.clearance;
@@ -107,11 +125,14 @@ void ClearanceSet::evaluate(const Kinematics& kin, const KinematicsData& data,
 
 std::string ClearanceSet::pair_name(int k) const {
   const ClearancePair& p = pairs_.at(static_cast<size_t>(k));
-  int index = 0;
-  for (int s = 0; s < p.sphere; ++s)
-    if (spheres_[s].link == spheres_[p.sphere].link) ++index;
-  return spheres_[p.sphere].link + "#" + std::to_string(index) + " / " +
-         obstacles_[p.obstacle].name;
+  const auto sphere_name = [&](int which) {
+    int index = 0;
+    for (int s = 0; s < which; ++s)
+      if (spheres_[s].link == spheres_[which].link) ++index;
+    return spheres_[which].link + "#" + std::to_string(index);
+  };
+  return sphere_name(p.sphere) + " / " +
+         (p.self() ? sphere_name(p.other_sphere) : obstacles_[p.obstacle].name);
 }
 
 }  // namespace hump

@@ -1,6 +1,9 @@
 #include "hump/plan/phase_check.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
+#include <vector>
 
 namespace hump {
 
@@ -10,24 +13,20 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
   PhaseCheck out;
   const int intervals = std::max(1, steps) * std::max(1, factor);
   const double T = phase.duration();
+  const double h = T / intervals;
   KinematicsData data = kin.make_data();
   JointSample sample;
   Eigen::VectorXd g(clearances.size());
+  std::vector<JointSample> at(static_cast<size_t>(intervals) + 1);
+  const Eigen::Index dof = q_min.size();
+  Eigen::VectorXd max_acc = Eigen::VectorXd::Zero(dof), max_jerk = Eigen::VectorXd::Zero(dof);
   for (int i = 0; i <= intervals; ++i) {
     const double tau = static_cast<double>(i) / intervals;
     const double t = tau * T;
     phase.evaluate(t, sample);
-    for (int j = 0; j < sample.q.size(); ++j) {
-      if (sample.q[j] < q_min[j] - limit_slack || sample.q[j] > q_max[j] + limit_slack) {
-        if (out.ok) {
-          std::ostringstream why;
-          why << "joint " << j + 1 << " at " << sample.q[j] << " rad leaves its limits ["
-              << q_min[j] << ", " << q_max[j] << "] at t = " << t << " s";
-          out.reason = why.str();
-        }
-        out.ok = false;
-      }
-    }
+    at[static_cast<size_t>(i)] = sample;
+    max_acc = max_acc.cwiseMax(sample.qdd.cwiseAbs());
+    max_jerk = max_jerk.cwiseMax(sample.qddd.cwiseAbs());
     kin.forward(sample.q, data);
     clearances.evaluate(data, g);
     for (int k = 0; k < clearances.size(); ++k) {
@@ -36,6 +35,53 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
         out.min_clearance = g[k];
         out.min_pair = clearances.pair_name(k);
         out.min_time = t;
+      }
+    }
+  }
+  // Joint limits hold between the samples too (the random stress found joints 2e-4 rad past a
+  // limit between samples): an interval whose ends are within h²/8·(max|q̈| + h·max|jerk|) of
+  // a limit — how far a joint can pass the chord — is bounded from both ends by the Taylor
+  // polynomials with the interval's jerk range [J⁻, J⁺], q(t) ≥ q_a + q̇_a t + ½q̈_a t² + J⁻t³/6
+  // (and from the other end), evaluated across it. A joint leaving its stop (the spread) passes.
+  const Eigen::VectorXd chord = h * h / 8.0 * (max_acc + h * max_jerk);
+  const auto extreme = [&](const JointSample& a, const JointSample& b, Eigen::Index j,
+                           double sign) {  // sign −1: the lowest, +1: the highest value
+    // The interval's jerk range: its ends' values widened by how much it changes across it
+    // (exact for a jerk linear in t, within O(h⁴) of q otherwise).
+    const double change = std::abs(b.qddd[j] - a.qddd[j]);
+    const double jerk_lo = std::min(a.qddd[j], b.qddd[j]) - change;
+    const double jerk_hi = std::max(a.qddd[j], b.qddd[j]) + change;
+    double worst = -sign * 1e300;
+    for (int m = 0; m <= 8; ++m) {
+      const double t = h * m / 8.0, r = h - t;
+      const double from_a = a.q[j] + a.qd[j] * t + 0.5 * a.qdd[j] * t * t;
+      const double from_b = b.q[j] - b.qd[j] * r + 0.5 * b.qdd[j] * r * r;
+      // The lowest (highest) value the cubic remainder allows from each end.
+      const double left = from_a + (sign < 0 ? jerk_lo : jerk_hi) * t * t * t / 6.0;
+      const double right = from_b - (sign < 0 ? jerk_hi : jerk_lo) * r * r * r / 6.0;
+      const double bound = sign < 0 ? std::max(left, right) : std::min(left, right);
+      worst = sign < 0 ? std::min(worst, bound) : std::max(worst, bound);
+    }
+    return worst;
+  };
+  for (int i = 0; i <= intervals && out.ok; ++i) {
+    const JointSample& a = at[static_cast<size_t>(i)];
+    for (Eigen::Index j = 0; j < a.q.size() && out.ok; ++j) {
+      double value = a.q[j];
+      if (i < intervals) {
+        const JointSample& b = at[static_cast<size_t>(i) + 1];
+        const double lo = std::min(a.q[j], b.q[j]), hi = std::max(a.q[j], b.q[j]);
+        if (lo - chord[j] < q_min[j]) value = std::min(value, extreme(a, b, j, -1.0));
+        if (hi + chord[j] > q_max[j]) value = std::max(value, extreme(a, b, j, +1.0));
+      }
+      if (value < q_min[j] - limit_slack || value > q_max[j] + limit_slack ||
+          a.q[j] < q_min[j] - limit_slack || a.q[j] > q_max[j] + limit_slack) {
+        std::ostringstream why;
+        why << "joint " << j + 1 << " at " << (value != a.q[j] ? value : a.q[j])
+            << " rad leaves its limits [" << q_min[j] << ", " << q_max[j] << "]"
+            << (value != a.q[j] ? " between samples" : "") << " at t = " << i * h << " s";
+        out.reason = why.str();
+        out.ok = false;
       }
     }
   }

@@ -141,6 +141,20 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
       }
     }
   }
+  // The hand, and what it holds, against the upper arm: the arm's own links that are not
+  // neighbours (the random stress found hand_body 8 mm into upper_arm on true geometry).
+  const int elbow = kin.key_frame(kElbow), wrist = kin.key_frame(kWrist);
+  for (int s = 0; s < total; ++s) {
+    const CollisionSphere& hand = set.spheres()[s];
+    if (std::min(hand.a.frame, hand.b.frame) < wrist) continue;
+    for (int t = 0; t < robot_spheres; ++t) {
+      const CollisionSphere& arm = set.spheres()[t];
+      if (std::max(arm.a.frame, arm.b.frame) > elbow) continue;
+      ClearancePair pair{s, 0, settings.self_clearance};
+      pair.other_sphere = t;
+      set.add_pair(pair);
+    }
+  }
   return set;
 }
 

@@ -7,3 +7,4 @@ hump_add_test(NAME plan_bounce_posture_property_test LABEL property SOURCES boun
 hump_add_test(NAME plan_planner_test LABEL unit SOURCES planner_test.cpp)
 hump_add_test(NAME plan_planner_property_test LABEL property SOURCES planner_property_test.cpp)
 hump_add_test(NAME plan_backend_agreement_test LABEL property SOURCES backend_agreement_test.cpp)
+hump_add_test(NAME plan_phase_check_test LABEL unit SOURCES phase_check_test.cpp)

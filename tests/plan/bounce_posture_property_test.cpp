@@ -135,7 +135,7 @@ TEST(BounceScreening, NeverDropsAPairThatCanComeClose) {
         kin.forward(problem.composite(j, theta_b), data);
         for (int k = 0; k < set.size(); ++k) {
           const ClearancePair& pair = set.pairs()[k];
-          if (problem.tau(j) > pair.active_until + 1e-12) continue;
+          if (pair.self() || problem.tau(j) > pair.active_until + 1e-12) continue;
           const Obstacle& o = set.obstacles()[pair.obstacle];
           const double g =
               signed_distance(o.shape, o.X_WO, sphere_center(data, set.spheres()[pair.sphere]))

@@ -85,6 +85,51 @@ TEST(ClearanceSet, ValuesAndJacobianMatchFiniteDifferences) {
   }
 }
 
+// Self pairs (the hand against the upper arm): g = |c_a − c_b| − r_a − r_b − ζ and its
+// Jacobian uᵀ(J_a − J_b) against central differences at random postures.
+TEST(ClearanceSet, SelfPairValuesAndJacobianMatchFiniteDifferences) {
+  const RobotModel m = make_aros(ArmSide::kRight);
+  const Kinematics kin(m);
+  ClearanceSet set(make_collision_spheres(m, kin), {});
+  int hand = -1, upper = -1;
+  for (int s = 0; s < static_cast<int>(set.spheres().size()); ++s) {
+    if (set.spheres()[s].link == "f1_distal") hand = s;
+    if (set.spheres()[s].link == "upper_arm" && upper < 0) upper = s;
+  }
+  ASSERT_GE(hand, 0);
+  ASSERT_GE(upper, 0);
+  ClearancePair pair{hand, 0, 0.01};
+  pair.other_sphere = upper;
+  set.add_pair(pair);
+  EXPECT_EQ(set.pair_name(0).find("f1_distal#"), 0u) << set.pair_name(0);
+  EXPECT_NE(set.pair_name(0).find(" / upper_arm#0"), std::string::npos) << set.pair_name(0);
+  KinematicsData d = kin.make_data(), dp = kin.make_data(), dm = kin.make_data();
+  Eigen::VectorXd g(1), gp(1), gm(1);
+  Eigen::MatrixXd J(1, m.dof());
+  std::mt19937 rng(29);
+  const double h = 1e-7;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = test::random_posture(m, rng);
+    kin.forward(q, d);
+    set.evaluate(kin, d, g, J);
+    const CollisionSphere& a = set.spheres()[hand];
+    const CollisionSphere& b = set.spheres()[upper];
+    EXPECT_NEAR(g[0],
+                (sphere_center(d, a) - sphere_center(d, b)).norm() - a.radius - b.radius - 0.01,
+                1e-12);
+    for (int j = 0; j < m.dof(); ++j) {
+      Eigen::VectorXd qp = q, qm = q;
+      qp[j] += h;
+      qm[j] -= h;
+      kin.forward(qp, dp);
+      kin.forward(qm, dm);
+      set.evaluate(dp, gp);
+      set.evaluate(dm, gm);
+      EXPECT_NEAR(J(0, j), (gp[0] - gm[0]) / (2 * h), 1e-6) << "joint " << j;
+    }
+  }
+}
+
 TEST(HeldObject, SpheresCoverCylinderAndBox) {
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -86,11 +86,12 @@ TEST(PowerGrasp, FingerSpheresClearTheObjectAtTheGrasp) {
       }
       EXPECT_GT(closest, kGraspGap - 1e-3) << "width " << w;
       // The cylinder's closest finger sphere is the tip, kGraspGap or the ratio's opening off.
-      if (std::holds_alternative<Cylinder>(shape))
+      if (std::holds_alternative<Cylinder>(shape)) {
         EXPECT_NEAR(closest, std::max(kGraspGap, (settings.grip_width_ratio - 1.0) / 2.0 * w -
                                                      g.tip_radius),
                     1e-3)
             << "width " << w;
+      }
     }
   }
 }

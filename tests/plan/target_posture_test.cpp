@@ -132,9 +132,23 @@ TEST(TargetClearances, PairsByRole) {
   const PlannerSettings settings;
   const ClearanceSet plain = make_target_clearances(robot, scene, {}, settings);
   const int spheres = static_cast<int>(plain.spheres().size());
-  // Every sphere against 6 objects and the torso.
-  EXPECT_EQ(plain.size(), spheres * 7);
+  // Every sphere against 6 objects and the torso, and the hand (hand body, palm, fingers)
+  // against the upper arm.
+  int hand_side = 0, upper_arm = 0;
+  for (const CollisionSphere& s : plain.spheres()) {
+    upper_arm += s.link == "upper_arm";
+    hand_side += s.link == "hand_body" || s.link == "palm" || (s.link[0] == 'f' && std::isdigit(s.link[1]));
+  }
+  ASSERT_GT(hand_side * upper_arm, 0);
+  const int self_pairs = hand_side * upper_arm;
+  EXPECT_EQ(plain.size(), spheres * 7 + self_pairs);
   for (const ClearancePair& p : plain.pairs()) {
+    if (p.self()) {
+      EXPECT_EQ(p.clearance, settings.self_clearance);
+      EXPECT_EQ(plain.spheres()[p.other_sphere].link, "upper_arm");
+      EXPECT_NE(plain.spheres()[p.sphere].link, "forearm");
+      continue;
+    }
     const Obstacle& o = plain.obstacles()[p.obstacle];
     EXPECT_EQ(p.clearance,
               o.kind == ObstacleKind::kBody ? settings.body_clearance : settings.obstacle_clearance);
@@ -149,10 +163,10 @@ TEST(TargetClearances, PairsByRole) {
     hand_spheres += s.link == "palm" || (s.link.size() > 1 && s.link[0] == 'f' && std::isdigit(s.link[1]));
   // Every sphere keeps a pair with the target: the hand's with clearance 0 (it may come near
   // but not into it), the arm's with the target clearance.
-  EXPECT_EQ(grasping.size(), spheres * 7);
+  EXPECT_EQ(grasping.size(), spheres * 7 + self_pairs);
   int target_pairs = 0, hand_pairs = 0;
   for (const ClearancePair& p : grasping.pairs()) {
-    if (grasping.obstacles()[p.obstacle].kind != ObstacleKind::kTarget) continue;
+    if (p.self() || grasping.obstacles()[p.obstacle].kind != ObstacleKind::kTarget) continue;
     ++target_pairs;
     const std::string& link = grasping.spheres()[p.sphere].link;
     const bool arm = link == "upper_arm" || link == "forearm" || link == "hand_body";
@@ -173,9 +187,11 @@ TEST(TargetClearances, PairsByRole) {
   const ClearanceSet placing = make_target_clearances(robot, scene, place, settings);
   const int held = static_cast<int>(place.held_spheres.size());
   ASSERT_GT(held, 0);
-  // (robot + held) × (5 objects + torso) − held × table.
-  EXPECT_EQ(placing.size(), (spheres + held) * 6 - held);
+  // (robot + held) × (5 objects + torso) − held × table, and the hand and the held object
+  // against the upper arm.
+  EXPECT_EQ(placing.size(), (spheres + held) * 6 - held + (hand_side + held) * upper_arm);
   for (const ClearancePair& p : placing.pairs()) {
+    if (p.self()) continue;
     const Obstacle& o = placing.obstacles()[p.obstacle];
     EXPECT_NE(o.name, "juice");
     if (o.kind == ObstacleKind::kObject) {
@@ -385,6 +401,7 @@ TEST(SolveTargetPosture, ReachesATargetInFront) {
   KinematicsData data = kin.make_data();
   kin.forward(q, data);
   for (const ClearancePair& p : request.clearances.pairs()) {
+    if (p.self()) continue;  // checked through evaluate() below
     const CollisionSphere& s = request.clearances.spheres()[p.sphere];
     const Obstacle& o = request.clearances.obstacles()[p.obstacle];
     EXPECT_GE(signed_distance(o.shape, o.X_WO, sphere_center(data, s)).distance - s.radius,
@@ -554,7 +571,7 @@ TEST(SolveTargetPosture, GraspsTheDrinkBottleFromTheSide) {
   double nearest_finger = 1.0;
   for (int k = 0; k < all.size(); ++k) {
     const ClearancePair& p = all.pairs()[k];
-    if (all.obstacles()[p.obstacle].name != "juice") continue;
+    if (p.self() || all.obstacles()[p.obstacle].name != "juice") continue;
     if (all.spheres()[p.sphere].link[0] == 'f')
       nearest_finger = std::min(nearest_finger, g[k] + p.clearance);
   }

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -29,7 +30,15 @@
 namespace hump {
 namespace {
 
-constexpr double kPlanBoundMs = 60000.0;  // per plan; the slowest measured is far below
+// Per plan, in CPU time of this process: wall time on the shared 2-core machine ran 3× the
+// CPU time when other builds ran beside it (an 89 s wall plan), which says nothing of a hang.
+constexpr double kPlanBoundMs = 60000.0;
+
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 // The one place where an independent check judges a planned movement: the violations that
 // `hump verify` finds in movement `index` (empty when clean).
@@ -128,11 +137,14 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
       problem.task.resize(std::min<std::size_t>(problem.task.size(), movements));
 
       const auto t0 = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_ms();
       const Plan plan = plan_task(problem);
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const double cpu = cpu_ms() - cpu0;
       plan_ms.push_back(ms);
-      EXPECT_LT(ms, kPlanBoundMs) << label << ": the plan took " << ms << " ms";
+      EXPECT_LT(cpu, kPlanBoundMs) << label << ": the plan took " << cpu << " ms of CPU (" << ms
+                                   << " ms wall)";
 
       for (const std::string& path : non_finite_outputs(problem, plan))
         ADD_FAILURE() << label << ": NaN or infinity at " << path;

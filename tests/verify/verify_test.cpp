@@ -167,7 +167,9 @@ TEST(VerifyExamples, DrinkPickIsClean) {
   // The fingers end off the bottle at the grasp: the allowed contact is a gap, no depth.
   for (const PhaseReport& ph : r.movements[0].phases)
     for (const IntendedContact& c : ph.contacts)
-      if (c.reason == "grasp") EXPECT_GT(c.reference, 0.0) << c.part;
+      if (c.reason == "grasp") {
+        EXPECT_GT(c.reference, 0.0) << c.part;
+      }
   // The task ends in the retreat's motion: a stop the task asks for, allowed.
   EXPECT_EQ(r.task_end.stop, "task end");
   EXPECT_GT(r.task_end.velocity, 1e-3);

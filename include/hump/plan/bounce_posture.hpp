@@ -98,7 +98,9 @@ struct BounceConstraint {
 
 /// The NLP (17)–(20) in the variables y of BounceVariables. Holds references to `kin` and
 /// `clearances`: they must outlive the problem. The pair k applies at a sample τ only while
-/// τ ≤ pairs()[k].active_until (as in check_phase).
+/// τ ≤ pairs()[k].active_until (as in check_phase). Self pairs (ClearancePair::self(), the hand
+/// against the upper arm) are not constraints here: the planner's dense check of the composite
+/// checks them, and a bounce that brings the hand into the upper arm fails there.
 class BouncePostureProblem : public NlpProblem {
  public:
   /// `direct`: the direct transport movement (Phase::direct) over its final duration. Throws

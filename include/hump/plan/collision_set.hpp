@@ -28,7 +28,9 @@ struct Obstacle {
   Eigen::Isometry3d X_WO = Eigen::Isometry3d::Identity();
 };
 
-/// A sphere–obstacle pair and the clearance it must keep (m).
+/// A sphere–obstacle pair and the clearance it must keep (m). With other_sphere ≥ 0 it is a
+/// pair of two robot spheres instead (self-collision: the hand against the upper arm), and
+/// `obstacle` is unused: g = |c_a − c_b| − r_a − r_b − clearance.
 struct ClearancePair {
   int sphere = 0;
   int obstacle = 0;
@@ -36,6 +38,8 @@ struct ClearancePair {
   /// The pair applies over τ = t/T ∈ [0, active_until] of a phase (a pick's target
   /// clearance fades out near the grasp); 1 = the whole phase.
   double active_until = 1.0;
+  int other_sphere = -1;
+  bool self() const { return other_sphere >= 0; }
 };
 
 /// Spheres covering an object held in the hand, fixed in the palm frame: X_PO is the object's

@@ -20,7 +20,9 @@ struct PhaseCheck {
 };
 
 /// Samples `phase` at steps·factor + 1 instants; a pair counts where τ ≤ its active_until.
-/// Joint limits are checked against [q_min, q_max] with `limit_slack` (rad) tolerance.
+/// Joint limits are checked against [q_min, q_max] with `limit_slack` (rad) tolerance, at the
+/// samples and between them (an interval near a limit is bounded by Taylor polynomials with
+/// the phase's largest jerk from both of its ends).
 PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinematics& kin,
                        const ClearanceSet& clearances, const Eigen::VectorXd& q_min,
                        const Eigen::VectorXd& q_max, double limit_slack = 1e-9);

@@ -23,6 +23,8 @@ struct PlannerSettings {
   double body_clearance = 0.02;
   double target_clearance = 0.01;
   double target_clearance_fade = 0.2;
+  /// Between the hand (and a held object) and the upper arm (m).
+  double self_clearance = 0.01;
   /// Extra clearance (m) a target posture keeps beyond ζ: the closest feasible posture to θ₀
   /// sits on an active clearance, which the direct movement approaches from the colliding
   /// side, so with no margin its last instants collide where no bounce can help (s(τ) → 0).

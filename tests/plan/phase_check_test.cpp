@@ -1,0 +1,82 @@
+// The planner's dense check of a phase: joint limits between the samples as well as at them
+// (regression: the random stress found transports 2e-5 rad past q2's limit between samples),
+// without rejecting a joint that rests on its stop.
+#include <gtest/gtest.h>
+
+#include "hump/plan/collision_set.hpp"
+#include "hump/plan/phase_check.hpp"
+#include "hump/robot/aros.hpp"
+#include "hump/robot/kinematics.hpp"
+
+namespace hump {
+namespace {
+
+struct Fixture {
+  RobotModel robot = make_aros(ArmSide::kRight);
+  Kinematics kin{robot};
+  ClearanceSet none{{}, {}};
+};
+
+// Joint 1 leaves q0 upwards at 0.2 rad/s and comes back to q0 at rest: its peak (τ ≈ 0.26 for
+// (22) with ω₀ only) lies between samples 0.1 s apart.
+Phase up_and_back(const RobotModel& robot, double T) {
+  JointState start = JointState::at_rest(robot.home);
+  start.qd[0] = 0.2;
+  return Phase::direct(start, JointState::at_rest(robot.home), T);
+}
+
+double peak_of_joint_1(const Phase& p) {
+  double peak = -1e300;
+  JointSample s;
+  for (int i = 0; i <= 10000; ++i) {
+    p.evaluate(p.duration() * i / 10000, s);
+    peak = std::max(peak, s.q[0]);
+  }
+  return peak;
+}
+
+TEST(PhaseCheck, AJointPastItsLimitBetweenSamplesFails) {
+  Fixture f;
+  const Phase p = up_and_back(f.robot, 2.0);
+  const double peak = peak_of_joint_1(p);
+  double sampled = -1e300;
+  JointSample s;
+  for (int i = 0; i <= 20; ++i) {
+    p.evaluate(p.duration() * i / 20, s);
+    sampled = std::max(sampled, s.q[0]);
+  }
+  ASSERT_LT(sampled, peak - 1e-7) << "the samples must miss the peak";
+  Eigen::VectorXd q_max = f.robot.q_max;
+  q_max[0] = 0.5 * (sampled + peak);  // above every sample, below the peak
+  const PhaseCheck c = check_phase(p, 1, 20, f.kin, f.none, f.robot.q_min, q_max);
+  EXPECT_FALSE(c.ok);
+  EXPECT_NE(c.reason.find("joint 1"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("between samples"), std::string::npos) << c.reason;
+  // With the limit above the peak it passes: the bound is not far off.
+  q_max[0] = peak + 1e-6;
+  EXPECT_TRUE(check_phase(p, 1, 20, f.kin, f.none, f.robot.q_min, q_max).ok);
+}
+
+TEST(PhaseCheck, AJointLeavingItsStopPasses) {
+  // The spread rests on its lower stop (0) at home; a movement that opens it from there, and
+  // one that keeps it there, pass; the same movement with the stop a little higher fails.
+  Fixture f;
+  Eigen::VectorXd target = f.robot.home;
+  const int spread = f.robot.spread_index();
+  ASSERT_EQ(f.robot.home[spread], f.robot.q_min[spread]);
+  target[spread] += 0.3;
+  target[0] += 0.2;
+  const Phase p = Phase::direct(JointState::at_rest(f.robot.home), JointState::at_rest(target), 3.0);
+  EXPECT_TRUE(check_phase(p, 10, 10, f.kin, f.none, f.robot.q_min, f.robot.q_max).ok);
+  Eigen::VectorXd target_rest = target;
+  target_rest[spread] = f.robot.home[spread];
+  const Phase still =
+      Phase::direct(JointState::at_rest(f.robot.home), JointState::at_rest(target_rest), 3.0);
+  EXPECT_TRUE(check_phase(still, 10, 10, f.kin, f.none, f.robot.q_min, f.robot.q_max).ok);
+  Eigen::VectorXd q_min = f.robot.q_min;
+  q_min[spread] += 1e-4;
+  EXPECT_FALSE(check_phase(p, 10, 10, f.kin, f.none, q_min, f.robot.q_max).ok);
+}
+
+}  // namespace
+}  // namespace hump
