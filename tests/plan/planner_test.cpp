@@ -7,6 +7,7 @@
 
 #include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
+#include "hump/io/result_json.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/phase_check.hpp"
 #include "hump/plan/planner.hpp"
@@ -130,6 +131,20 @@ TEST(Planner, ARetreatTheNextMovementCannotTakeOverEndsAtRest) {
     EXPECT_TRUE((s.q.array() >= problem.robot.q_min.array() - 1e-9).all()) << i;
     EXPECT_TRUE((s.q.array() <= problem.robot.q_max.array() + 1e-9).all()) << i;
   }
+}
+
+// Determinism: the same scenario planned twice gives the same result document, byte for
+// byte, apart from the wall-clock fields (no time limit, thread or address decides anything).
+// drink_serving: six movements, bounces on IPOPT, a retreat ending at rest, a held object.
+TEST(Planner, TheSameScenarioPlansToTheSameBytes) {
+  const Problem problem = read_scenario_file(scenario("drink_serving"));
+  const Plan first = plan_task(problem);
+  const Plan second = plan_task(problem);
+  ASSERT_TRUE(first.ok()) << first.movements.back().failure_reason;
+  const ResultOptions no_clock{.wall_clock = false};
+  const std::string a = result_to_json(problem, first, no_clock);
+  EXPECT_EQ(a, result_to_json(problem, second, no_clock));
+  EXPECT_GT(a.size(), 10000u);
 }
 
 TEST(Planner, MoveReachesItsTargetPose) {
