@@ -31,11 +31,6 @@ namespace {
 #define KNOWN_DISAGREEMENT(cause) GTEST_SKIP() << "known disagreement with the paper: " << cause
 #endif
 
-constexpr const char* kRetreatHandOff =
-    "the retreat (29) hands over at full speed into a long transport, whose (22) boundary terms "
-    "ω₀T and ½α₀T² carry the joint on past its target; the hand swings back towards the body "
-    "and the transport needs a large bounce (docs/planner.md, Hand-offs)";
-
 std::string examples(const std::string& rel) {
   return std::string(HUMP_SOURCE_DIR) + "/examples/" + rel;
 }
@@ -257,8 +252,9 @@ TEST_P(AvoidanceOn, PlansCollisionFree) {
 // around the obstacle (its plane turning by 90° over the transport) has 3–5 /m. Undefined
 // torsion (straight stretches) is left out of the median.
 TEST_P(AvoidanceOn, TransportIsApproximatelyPlanar) {
-  KNOWN_DISAGREEMENT("median |torsion| 3.9–4.3 /m (bound 1 /m): the bounce that clears the "
-                     "torso winds the path; " << kRetreatHandOff);
+  KNOWN_DISAGREEMENT("median |torsion| 2.5–5.1 /m (bound 1 /m), although the paths lie within "
+                     "0.5–20 mm RMS of a plane: the bounce posture adds a back-and-forth term "
+                     "whose plane turns over the transport (docs/experiments.md)");
   const Problem problem = read_experiment(GetParam());
   const Plan plan = plan_task(problem);
   ASSERT_TRUE(plan.ok()) << failures(plan);
@@ -281,8 +277,10 @@ class ObstaclePosition : public ::testing::TestWithParam<std::string> {};
 // noise of two separate solves, not an effect of the obstacle's height.
 TEST_P(ObstaclePosition, TallObstacleGivesALargerLiftComponent) {
   if (GetParam() != "T2O4")
-    KNOWN_DISAGREEMENT("small and tall obstacle give the same path (within 0.1 %): the bounce "
-                       "is set by the torso, not the obstacle; " << kRetreatHandOff);
+    KNOWN_DISAGREEMENT("at O1 and O3 the tall obstacle gives the smaller lift component (peak "
+                       "|dl/dt| 56.0 vs 65.2 and 56.1 vs 58.8 mm/s): the least-cost bounce "
+                       "posture goes round the tall one rather than over it; T1O2TY has no "
+                       "plan (docs/experiments.md)");
   double peak[2] = {0.0, 0.0};
   for (int tall = 0; tall < 2; ++tall) {
     const std::string label = GetParam() + (tall ? "TY" : "SY");
