@@ -10,29 +10,15 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/cli_run.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/kinematics.hpp"
 
 namespace hump {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
-
-// Runs the CLI with arguments, capturing stdout (stderr merged) and the exit code.
-CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(HUMP_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("hump_cli_test_" + name);

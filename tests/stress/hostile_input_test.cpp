@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/cli_run.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
 
@@ -27,22 +28,8 @@ namespace fs = std::filesystem;
 const fs::path kBadDir = fs::path(HUMP_SOURCE_DIR) / "tests/data/bad";
 const fs::path kRobotFile = fs::path(HUMP_SOURCE_DIR) / "robots/aros.yaml";
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(HUMP_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 std::string quoted(const fs::path& p) {
   std::string out = "'";  // appends only: GCC 12's false -Wrestrict on "literal" + string

@@ -2,6 +2,7 @@
 // same bytes; the files read back; what a scenario promises (1–6 objects on the table, none
 // overlapping another or the table, a graspable object in the arm's reach, a free place,
 // pick → place → home on the arm asked for), checked with the scene's exact distances.
+#include "../support/cli_run.hpp"
 #include "hump/gen/random_scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -36,22 +37,8 @@ RandomScenarioOptions options(ArmSide arm) {
   return o;
 }
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
-
-CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(HUMP_CLI_PATH) + " " + args + " 2>&1";
-  CliRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) r.out += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using test::CliRun;
+using test::run_cli;
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path);
