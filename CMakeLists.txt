@@ -11,6 +11,15 @@ option(HUMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HUMP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(HUMP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(HUMP_BUILD_FUZZ "Build the libFuzzer targets (clang only; scripts/fuzz)" OFF)
+option(HUMP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test-sanitize)" OFF)
+
+# Sanitizers apply to every target of the build (library, CLI, tests), so they go in globally.
+# UBSan stops at its first report: a finding must fail the test that triggered it.
+if(HUMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

@@ -10,6 +10,6 @@ target_link_libraries(hump
 set_target_properties(hump PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Each module lists its own sources (target_sources on `hump`).
-foreach(module robot scene trajectory metrics io solve plan gen verify report baselines)
+foreach(module robot scene trajectory metrics io solve plan gen verify report baselines bench)
   add_subdirectory(${module})
 endforeach()

@@ -10,3 +10,5 @@ target_sources(hump_cli PRIVATE cmd_view.cpp)
 # `hump experiments`: reruns the paper's experiments from examples/ (docs/experiments.md).
 target_sources(hump_cli PRIVATE cmd_experiments.cpp)
 target_compile_definitions(hump_cli PRIVATE HUMP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+# `hump bench`: hump side by side with the OMPL baselines (docs/bench.md).
+target_sources(hump_cli PRIVATE cmd_bench.cpp)

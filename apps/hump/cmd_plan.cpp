@@ -1,5 +1,5 @@
-// `hump plan SCENARIO -o RESULT.json [--csv DIR] [--report DIR]`: plan a scenario's task and
-// write the result (and the report with figures, docs/experiments.md).
+// `hump plan SCENARIO -o RESULT.json [--csv DIR] [--report DIR] [--solver ipopt|dense]`: plan a
+// scenario's task and write the result (and the report with figures, docs/experiments.md).
 // Exit 0 when every movement planned, 3 when some movement has no solution (the result is
 // still written, with the failure), 2 for invalid input.
 #include <iostream>
@@ -20,11 +20,13 @@ struct PlanArgs {
   std::string output;
   std::string csv_dir;
   std::string report_dir;
+  std::string solver = "default";
   bool quiet = false;
 };
 
 int run_plan(const PlanArgs& args) {
-  const Problem problem = read_scenario_file(args.scenario);
+  Problem problem = read_scenario_file(args.scenario);
+  apply_solver_choice(problem.settings, *solver_choice_from_string(args.solver));
   const Plan plan = plan_task(problem);
   if (!args.output.empty()) write_result_file(args.output, problem, plan);
   if (!args.csv_dir.empty()) write_result_csv(args.csv_dir, problem, plan);
@@ -56,6 +58,10 @@ Command add_plan_command(CLI::App& root) {
   sub->add_option("--report", args->report_dir,
                   "Also write a report (index.html, SVG figures, result.json, and viewer/: the 3D "
                   "viewer, linked from each movement) into this folder");
+  sub->add_option("--solver", args->solver,
+                  "NLP solvers: default (target postures dense, bounce postures IPOPT), ipopt "
+                  "(all IPOPT: the paper's reference), dense (all dense, IPOPT fallback)")
+      ->check(CLI::IsMember({"default", "ipopt", "dense"}));
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return {sub, [args] { return run_plan(*args); }};
 }

@@ -1,6 +1,7 @@
-// The OMPL side of the baselines: goal from the generic IK, a geometric SimpleSetup over the arm
-// joints with the true geometry as its validity checker, the default simplification, and the
-// trapezoidal timing of the result. OMPL headers stay in this file.
+// The OMPL side of the baselines and the movement phase by phase: goals from the generic IK, a
+// geometric SimpleSetup over the arm joints with the true geometry (and the task's intended
+// contacts, task_state.hpp) as its validity checker, the default simplification, and the
+// trapezoidal timing of the whole movement. OMPL headers stay in this file.
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -14,11 +15,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "hump/baselines/baselines.hpp"
-#include "hump/plan/hand_posture.hpp"
-#include "hump/plan/target_posture.hpp"
+#include "task_state.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -97,78 +98,94 @@ struct QuietOmpl {
   QuietOmpl& operator=(const QuietOmpl&) = delete;
 };
 
-// What the movement asks for: the goal (a palm pose or an arm posture) and the hand.
-struct Goal {
-  std::optional<Eigen::Isometry3d> X_WP;
-  std::optional<Eigen::VectorXd> posture;
-  Eigen::VectorXd hand;
-  std::string error;
-};
-
-Goal movement_goal(const Problem& problem, const MovementSpec& spec, const Eigen::VectorXd& start) {
-  Goal g;
-  g.hand = start.tail(RobotModel::kHandJoints);
-  const Scene& scene = problem.scene;
-  if (spec.type == MovementType::kMove) {
-    if (spec.hand && spec.hand->size() != RobotModel::kHandJoints) {
-      g.error = "the movement's hand posture needs 4 joints";
-      return g;
-    }
-    if (spec.hand) g.hand = *spec.hand;
-    if (spec.posture) {
-      if (spec.posture->size() != start.size()) {
-        g.error = "the movement's posture has " + std::to_string(spec.posture->size()) +
-                  " joints, the robot " + std::to_string(start.size());
-        return g;
-      }
-      g.posture = *spec.posture;
-      g.posture->tail(RobotModel::kHandJoints) = g.hand;
-    } else if (const Target* t = scene.find_target(spec.target)) {
-      g.X_WP = t->X_WT;  // a move's target is the palm frame itself
-    } else {
-      g.error = "no target named " + spec.target;
-    }
-    return g;
-  }
-  if (spec.type == MovementType::kPick) {
-    const Object* object = scene.find_object(spec.object);
-    if (!object) {
-      g.error = "no object named " + spec.object;
-      return g;
-    }
-    const GraspSpec* gs = problem.find_grasp(spec.object);
-    const GraspSpec grasp_spec = gs ? *gs : GraspSpec{};
-    try {
-      const PowerGrasp grasp =
-          plan_power_grasp(problem.robot, grasp_width(*object, grasp_spec), problem.settings);
-      const Eigen::Isometry3d X_WT = object->X_WO * grasp_spec.X_OG;
-      // The same pre-grasp pose as hump's transport: the approach start, pre-shaped hand.
-      const Eigen::Isometry3d X_WT_tran = spec.approach ? approach_start_pose(X_WT, *spec.approach) : X_WT;
-      g.X_WP = palm_pose_for_target(X_WT_tran, grasp.palm_distance);
-      g.hand = spec.approach ? grasp.preshape : grasp.grasp;
-      if (!spec.approach) g.error = "a pick without an approach (the grasp itself) is not baselined";
-    } catch (const std::exception& e) {
-      g.error = std::string("grasp: ") + e.what();
-    }
-    return g;
-  }
-  g.error = "place movements are not baselined yet";
-  return g;
-}
-
-// A straight joint-space segment checked at `resolution` (rad) with the validity margin.
-bool segment_valid(TrueGeometry& geometry, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
-                   double resolution, double margin) {
+// A straight joint-space segment checked at `resolution` (rad) with `valid`.
+bool segment_valid(const PostureValidity& valid, const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                   double resolution) {
   const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / resolution)));
   for (int i = 0; i <= n; ++i)
-    if (!geometry.collision_free(a + (b - a) * (static_cast<double>(i) / n), margin)) return false;
+    if (!valid(a + (b - a) * (static_cast<double>(i) / n))) return false;
   return true;
+}
+
+// OMPL's path between two postures that differ in the arm joints only.
+struct ArmPath {
+  Eigen::MatrixXd raw, path;  // dof × waypoints
+  std::string failure;        // empty when solved
+  double planning_ms = 0.0, simplification_ms = 0.0;
+};
+
+ArmPath plan_arm_path(const RobotModel& robot, BaselinePlanner planner, const BaselineOptions& o,
+                      const PostureValidity& valid, const Eigen::VectorXd& from,
+                      const Eigen::VectorXd& to, double resolution) {
+  const int n = robot.arm_dof(), dof = robot.dof();
+  ArmPath out;
+  const QuietOmpl quiet;
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  for (int k = 0; k < n; ++k) {
+    bounds.setLow(static_cast<unsigned>(k), robot.q_min[k]);
+    bounds.setHigh(static_cast<unsigned>(k), robot.q_max[k]);
+  }
+  space->setBounds(bounds);
+  // OMPL's resolution is a fraction of the space's extent; its metric is the Euclidean one.
+  space->setLongestValidSegmentFraction(resolution / space->getMaximumExtent());
+  og::SimpleSetup ss(space);
+  Eigen::VectorXd q = from;
+  ss.setStateValidityChecker([&](const ob::State* st) {
+    const double* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (int k = 0; k < n; ++k) q[k] = v[k];
+    return space->satisfiesBounds(st) && valid(q);
+  });
+  ob::ScopedState<> s0(space), s1(space);
+  for (int k = 0; k < n; ++k) {
+    s0[static_cast<unsigned>(k)] = from[k];
+    s1[static_cast<unsigned>(k)] = to[k];
+  }
+  ss.setStartAndGoalStates(s0, s1);
+  ss.setPlanner(make_planner(planner, ss.getSpaceInformation()));
+  ompl::RNG::setSeed(o.seed);  // the seeds of every RNG the planner and its samplers create
+  auto t0 = std::chrono::steady_clock::now();
+  ss.setup();
+  const ob::PlannerStatus status = ss.solve(o.time_limit);
+  out.planning_ms = ms_since(t0);
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    char limit[32];
+    std::snprintf(limit, sizeof limit, "%g", o.time_limit);
+    out.failure = std::string("planner: ") + status.asString() + " within " + limit + " s";
+    return out;
+  }
+  auto to_matrix = [&](const og::PathGeometric& path) {
+    Eigen::MatrixXd m(dof, static_cast<Eigen::Index>(path.getStateCount()));
+    for (size_t j = 0; j < path.getStateCount(); ++j) {
+      const double* v = path.getState(static_cast<unsigned>(j))->as<ob::RealVectorStateSpace::StateType>()->values;
+      m.col(static_cast<Eigen::Index>(j)) = from;
+      for (int k = 0; k < n; ++k) m(k, static_cast<Eigen::Index>(j)) = v[k];
+    }
+    return m;
+  };
+  out.raw = to_matrix(ss.getSolutionPath());
+  if (o.simplify) {
+    t0 = std::chrono::steady_clock::now();
+    ss.simplifySolution();
+    out.simplification_ms = ms_since(t0);
+  }
+  out.path = to_matrix(ss.getSolutionPath());
+  // OMPL's path ends exactly at the goal state; keep the goal bit-exact all the same.
+  out.path.col(out.path.cols() - 1) = to;
+  return out;
+}
+
+std::string mm(double m) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f mm", m * 1e3);
+  return b;
 }
 
 }  // namespace
 
 BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlanner planner,
                              const BaselineOptions& o) {
+  using namespace baseline_detail;
   if (movement < 0 || movement >= static_cast<int>(problem.task.size()))
     throw std::invalid_argument("plan_baseline: no movement " + std::to_string(movement));
   const RobotModel& robot = problem.robot;
@@ -183,112 +200,185 @@ BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlann
   // Between two checked states ‖Δθ‖ ≤ res, so every state in between is within res/2 of one of
   // them and no point of the robot is more than L·res/2 = margin from where it was checked.
   r.motion_resolution = o.motion_resolution > 0.0 ? o.motion_resolution : 2.0 * o.validity_margin / L;
-  auto fail = [&](std::string why) {
+  // Where a contact is intended (and for every hand-only segment): L·res/2 = contact_slack.
+  const double contact_resolution = std::min(r.motion_resolution, 2.0 * o.contact_slack / L);
+  std::string phase_name = "task";
+  auto fail = [&](const std::string& why) {
     r.ok = false;
-    r.failure = std::move(why);
+    r.failure_phase = phase_name;
+    r.failure = phase_name + ": " + why;
+    r.path.reset();
     return r;
   };
 
-  const Goal goal = movement_goal(problem, spec, r.start);
-  if (!goal.error.empty()) return fail(goal.error);
-  TrueGeometry geometry(robot, problem.scene);
+  TaskState state;
+  MovementScript script;
+  try {
+    state = task_state_before(problem, movement);
+    script = movement_script(problem, spec, state, r.start);
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  TrueGeometry geometry = make_geometry(problem, state, r.start);
+  std::vector<double> held_ref = held_reference(geometry, r.start);
 
-  // --- goal configuration
-  auto t0 = std::chrono::steady_clock::now();
-  Eigen::VectorXd start_goal_hand = r.start;
-  start_goal_hand.tail(RobotModel::kHandJoints) = goal.hand;
-  if (goal.posture) {
-    r.goal = *goal.posture;
-    r.ik.status = IkStatus::kOk;
-    r.ik.q = r.goal;
-  } else {
-    IkOptions ik = o.ik;
-    ik.seed = o.seed;
-    ik.clearance = o.validity_margin;
-    r.X_WP_goal = *goal.X_WP;
-    r.ik = solve_ik(robot, geometry, r.X_WP_goal, goal.hand, r.start.head(n), ik);
-    r.ik_ms = ms_since(t0);
-    if (!r.ik.ok())
-      return fail(std::string("goal IK: ") + to_string(r.ik.status) + " (" +
-                  std::to_string(r.ik.attempts) + " tries, " + std::to_string(r.ik.converged) +
-                  " reached the pose)");
-    r.goal = r.ik.q;
-  }
-  if (!geometry.collision_free(r.goal, o.validity_margin))
-    return fail("goal posture in collision (true geometry, margin " +
-                std::to_string(o.validity_margin * 1e3) + " mm)");
-  if (!geometry.collision_free(r.start, o.validity_margin))
-    return fail("start posture in collision (true geometry, margin " +
-                std::to_string(o.validity_margin * 1e3) + " mm)");
-  // Hand first: the hand takes the goal's posture at the start arm posture, then the arm moves.
-  const bool hand_moves = (goal.hand - r.start.tail(RobotModel::kHandJoints)).norm() > 0.0;
-  if (hand_moves && !segment_valid(geometry, r.start, start_goal_hand, r.motion_resolution,
-                                   o.validity_margin))
-    return fail("the hand cannot take the goal's posture at the start (collision)");
+  IkOptions ik = o.ik;
+  ik.seed = o.seed;
+  ik.clearance = o.validity_margin;
+  ik.position_tolerance = problem.settings.position_tolerance;
+  ik.orientation_tolerance = problem.settings.orientation_tolerance;
 
-  // --- planning in the arm joints, the hand at the goal's posture
-  const QuietOmpl quiet;
-  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
-  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
-  for (int k = 0; k < n; ++k) {
-    bounds.setLow(static_cast<unsigned>(k), robot.q_min[k]);
-    bounds.setHigh(static_cast<unsigned>(k), robot.q_max[k]);
-  }
-  space->setBounds(bounds);
-  // OMPL's resolution is a fraction of the space's extent; its metric is the Euclidean one.
-  space->setLongestValidSegmentFraction(r.motion_resolution / space->getMaximumExtent());
-  og::SimpleSetup ss(space);
-  Eigen::VectorXd q = start_goal_hand;
-  int checks = 0;
-  ss.setStateValidityChecker([&](const ob::State* s) {
-    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
-    for (int k = 0; k < n; ++k) q[k] = v[k];
-    ++checks;
-    return space->satisfiesBounds(s) && geometry.collision_free(q, o.validity_margin);
-  });
-  ob::ScopedState<> s0(space), s1(space);
-  for (int k = 0; k < n; ++k) {
-    s0[static_cast<unsigned>(k)] = r.start[k];
-    s1[static_cast<unsigned>(k)] = r.goal[k];
-  }
-  ss.setStartAndGoalStates(s0, s1);
-  ss.setPlanner(make_planner(planner, ss.getSpaceInformation()));
-  ompl::RNG::setSeed(o.seed);  // the seeds of every RNG the planner and its samplers create
-  t0 = std::chrono::steady_clock::now();
-  ss.setup();
-  const ob::PlannerStatus status = ss.solve(o.time_limit);
-  r.planning_ms = ms_since(t0);
-  r.validity_checks = checks;
-  if (status != ob::PlannerStatus::EXACT_SOLUTION)
-    return fail(std::string("planner: ") + status.asString() + " within " +
-                std::to_string(o.time_limit) + " s");
-  auto to_matrix = [&](const og::PathGeometric& path) {
-    Eigen::MatrixXd m(dof, static_cast<Eigen::Index>(path.getStateCount()));
-    for (size_t j = 0; j < path.getStateCount(); ++j) {
-      const double* v = path.getState(static_cast<unsigned>(j))->as<ob::RealVectorStateSpace::StateType>()->values;
-      m.col(static_cast<Eigen::Index>(j)) = start_goal_hand;
-      for (int k = 0; k < n; ++k) m(k, static_cast<Eigen::Index>(j)) = v[k];
+  std::vector<Eigen::VectorXd> waypoints{r.start};
+  std::vector<size_t> phase_last;  // index in `waypoints` of each phase's last posture
+  std::vector<Eigen::MatrixXd> raws;
+  Eigen::VectorXd q = r.start;
+  for (size_t j = 0; j < script.phases.size(); ++j) {
+    const PhaseScript& ps = script.phases[j];
+    phase_name = ps.name;
+    // The grasp or the release, at the end of the previous phase.
+    if (j == script.change) {
+      if (script.grasp) {
+        attach(geometry, script.object, q);
+        held_ref = held_reference(geometry, q);
+      } else if (script.release) {
+        detach(geometry, q);
+      }
     }
-    return m;
-  };
-  r.raw_path = to_matrix(ss.getSolutionPath());
-  if (o.simplify) {
-    t0 = std::chrono::steady_clock::now();
-    ss.simplifySolution();
-    r.simplification_ms = ms_since(t0);
-  }
-  r.validity_checks = checks;
+    ContactSet contacts(geometry, ps.contacts, held_ref, o.contact_zone);
+    contacts.set_reference(q, false);
+    BaselinePhase ph;
+    ph.name = ps.name;
+    for (const ContactRule& c : contacts.rules()) ph.contacts.push_back(c.label());
+    ph.motion_resolution = contacts.any_contact() ? contact_resolution : r.motion_resolution;
+    int checks = 0;
+    const PostureValidity valid = [&](const Eigen::VectorXd& x) {
+      ++checks;
+      return contacts.valid(x, o.validity_margin);
+    };
+    std::string why;
+    if (!contacts.valid(q, o.validity_margin, &why))
+      return fail("start posture in collision (true geometry, margin " + mm(o.validity_margin) + "): " + why);
 
-  // --- timing
-  t0 = std::chrono::steady_clock::now();
-  const Eigen::MatrixXd path = to_matrix(ss.getSolutionPath());
-  Eigen::MatrixXd waypoints(dof, path.cols() + (hand_moves ? 1 : 0));
-  if (hand_moves) waypoints.col(0) = r.start;
-  waypoints.rightCols(path.cols()) = path;
-  // OMPL's path ends exactly at the goal state; the hand rows are the goal's already.
-  r.path.emplace(std::move(waypoints), robot.omega_max, robot.alpha_max);
+    // Hand first: the phase's hand at the start's arm posture.
+    Eigen::VectorXd q_hand = q;
+    q_hand.tail(RobotModel::kHandJoints) = ps.hand;
+    // Straight segments checked here count as planning time, as OMPL's motion checks do.
+    auto checked = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double res) {
+      const auto ts = std::chrono::steady_clock::now();
+      const bool ok = segment_valid(valid, a, b, res);
+      ph.planning_ms += ms_since(ts);
+      return ok;
+    };
+    if (q_hand != q) {
+      if (!checked(q, q_hand, contact_resolution)) {
+        r.planning_ms += ph.planning_ms;
+        return fail("the hand cannot take the phase's posture at its start (collision)");
+      }
+      waypoints.push_back(q_hand);
+    }
+
+    // The goal.
+    auto t0 = std::chrono::steady_clock::now();
+    Eigen::VectorXd goal = q_hand;
+    if (ps.arm) {
+      goal.head(n) = *ps.arm;
+      ph.ik.status = IkStatus::kOk;
+      ph.ik.q = goal;
+      if (!contacts.valid(goal, o.validity_margin, &why))
+        return fail("goal posture in collision (true geometry, margin " + mm(o.validity_margin) + "): " + why);
+    } else {
+      ph.X_WP_goal = *ps.X_WP;
+      IkOptions phase_ik = ik;
+      phase_ik.polish = ps.contact_goal;
+      ph.ik = solve_ik(robot, [&](const Eigen::VectorXd& x) { return contacts.valid(x, o.validity_margin); },
+                       ph.X_WP_goal, ps.hand, q.head(n), phase_ik);
+      ph.ik_ms = ms_since(t0);
+      r.ik_ms += ph.ik_ms;
+      if (!ph.ik.ok()) {
+        r.phases.push_back(ph);  // for the record
+        std::string example;
+        if (ph.ik.rejected.size() == dof && !contacts.valid(ph.ik.rejected, o.validity_margin, &example))
+          example = "; the first: " + example;
+        return fail(std::string("goal IK: ") + to_string(ph.ik.status) + " (" +
+                    std::to_string(ph.ik.attempts) + " tries, " + std::to_string(ph.ik.converged) +
+                    " reached the pose of the " + ps.label + example + ")");
+      }
+      goal = ph.ik.q;
+    }
+
+    // The arm: the straight segment (approach, retreat) or OMPL.
+    const bool try_straight = o.straight_first && ps.name != "transport";
+    if (try_straight && checked(q_hand, goal, ph.motion_resolution)) {
+      ph.straight = true;
+      Eigen::MatrixXd raw(dof, 2);
+      raw << q_hand, goal;
+      raws.push_back(raw);
+      waypoints.push_back(goal);
+    } else {
+      ArmPath a = plan_arm_path(robot, planner, o, valid, q_hand, goal, ph.motion_resolution);
+      ph.planning_ms += a.planning_ms;
+      ph.simplification_ms = a.simplification_ms;
+      r.simplification_ms += a.simplification_ms;
+      if (!a.failure.empty()) {
+        ph.validity_checks = checks;
+        r.validity_checks += checks;
+        r.planning_ms += ph.planning_ms;
+        r.phases.push_back(ph);
+        return fail(a.failure);
+      }
+      raws.push_back(a.raw);
+      for (Eigen::Index c = 1; c < a.path.cols(); ++c) waypoints.push_back(a.path.col(c));
+    }
+    q = goal;
+
+    // The hand closes at the grasp.
+    if (ps.hand_end) {
+      Eigen::VectorXd q_end = q;
+      q_end.tail(RobotModel::kHandJoints) = *ps.hand_end;
+      if (!checked(q, q_end, contact_resolution)) {
+        r.planning_ms += ph.planning_ms;
+        return fail("the hand cannot close at the " + ps.label + " (collision)");
+      }
+      waypoints.push_back(q_end);
+      q = q_end;
+    }
+    ph.validity_checks = checks;
+    r.validity_checks += checks;
+    r.planning_ms += ph.planning_ms;
+    ph.goal = q;
+    r.phases.push_back(ph);
+    phase_last.push_back(waypoints.size() - 1);
+  }
+  phase_name = "timing";
+
+  // --- timing of the whole movement
+  auto t0 = std::chrono::steady_clock::now();
+  Eigen::MatrixXd w(dof, static_cast<Eigen::Index>(waypoints.size()));
+  for (size_t k = 0; k < waypoints.size(); ++k) w.col(static_cast<Eigen::Index>(k)) = waypoints[k];
+  r.path.emplace(w, robot.omega_max, robot.alpha_max);
+  // A waypoint's index among those TimedPath keeps: repeated ones are dropped.
+  std::vector<int> kept(waypoints.size(), 0);
+  for (size_t k = 1; k < waypoints.size(); ++k)
+    kept[k] = kept[k - 1] + (waypoints[k] != waypoints[k - 1] ? 1 : 0);
+  double t_prev = 0.0;
+  for (size_t j = 0; j < r.phases.size(); ++j) {
+    r.phases[j].start_time = t_prev;
+    r.phases[j].end_time = r.path->waypoint_time(kept[phase_last[j]]);
+    t_prev = r.phases[j].end_time;
+  }
   r.samples = r.path->sample(o.sample_period);
   r.timing_ms = ms_since(t0);
+  Eigen::Index cols = 0;
+  for (const Eigen::MatrixXd& m : raws) cols += m.cols();
+  r.raw_path.resize(dof, cols);
+  cols = 0;
+  for (const Eigen::MatrixXd& m : raws) {
+    r.raw_path.middleCols(cols, m.cols()) = m;
+    cols += m.cols();
+  }
+  r.goal = q;
+  r.ik = r.phases.back().ik;
+  r.X_WP_goal = r.phases.back().X_WP_goal;
   r.ok = true;
   return r;
 }

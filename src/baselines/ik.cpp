@@ -38,6 +38,15 @@ PoseError pose_error(const Eigen::Isometry3d& X_WP, const Eigen::Isometry3d& X_W
 IkResult solve_ik(const RobotModel& robot, TrueGeometry& geometry, const Eigen::Isometry3d& X_WP,
                   const Eigen::VectorXd& hand, const Eigen::VectorXd& seed_arm,
                   const IkOptions& o) {
+  const PostureValidity clear = [&](const Eigen::VectorXd& q) {
+    return geometry.collision_free(q, o.clearance);
+  };
+  return solve_ik(robot, clear, X_WP, hand, seed_arm, o);
+}
+
+IkResult solve_ik(const RobotModel& robot, const PostureValidity& valid,
+                  const Eigen::Isometry3d& X_WP, const Eigen::VectorXd& hand,
+                  const Eigen::VectorXd& seed_arm, const IkOptions& o) {
   const int n = robot.arm_dof();
   const int dof = robot.dof();
   if (hand.size() != RobotModel::kHandJoints || seed_arm.size() != n)
@@ -71,15 +80,25 @@ IkResult solve_ik(const RobotModel& robot, TrueGeometry& geometry, const Eigen::
     ++result.attempts;
     PoseError err;
     bool converged = false;
-    for (int it = 0; it < o.max_iterations; ++it) {
+    // Polishing: after convergence, up to max_iterations more steps towards the tight
+    // tolerances; the best converged point is kept (clamping at a limit may stall it).
+    int polish_left = o.max_iterations;
+    Eigen::VectorXd best_x;
+    PoseError best;
+    for (int it = 0; it < o.max_iterations || (converged && polish_left > 0); ++it) {
       q.head(n) = x;
       kin.forward(q, data);
       const Eigen::Isometry3d& X = data.X_WF[static_cast<size_t>(kin.palm_frame())];
       err = pose_error(X, X_WP);
       if (err.position <= o.position_tolerance && err.orientation <= o.orientation_tolerance) {
+        if (!converged || err.position + err.orientation < best.position + best.orientation) {
+          best_x = x;
+          best = err;
+        }
         converged = true;
-        break;
+        if (!o.polish || (err.position <= 1e-7 && err.orientation <= 1e-12)) break;
       }
+      if (converged && polish_left-- <= 0) break;
       const Eigen::Vector3d x_H = X.linear().col(0), z_H = X.linear().col(2);
       kin.key_point_jacobian(data, kPalm, Jp);
       kin.axis_jacobian(data, kin.palm_frame(), x_H, Jx);
@@ -102,10 +121,12 @@ IkResult solve_ik(const RobotModel& robot, TrueGeometry& geometry, const Eigen::
     }
     any_converged = true;
     ++result.converged;
-    result.position_error = err.position;
-    result.orientation_error = err.orientation;
-    q.head(n) = x;
-    if (geometry.collision_free(q, o.clearance)) {
+    result.position_error = best.position;
+    result.orientation_error = best.orientation;
+    q.head(n) = best_x;
+    const bool accepted = valid(q);
+    if (!accepted && result.rejected.size() == 0) result.rejected = q;
+    if (accepted) {
       result.status = IkStatus::kOk;
       result.q = q;
       return result;

@@ -1,9 +1,7 @@
-// Trapezoidal time parametrization of a waypoint path, synchronised across joints, and the
-// 1 ms check of the result on the true geometry and the joint limits.
+// Trapezoidal time parametrization of a waypoint path, synchronised across joints.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <map>
+#include <string>
 #include <stdexcept>
 
 #include "hump/baselines/baselines.hpp"
@@ -104,66 +102,9 @@ SampledTrajectory TimedPath::sample(double period) const {
   return s;
 }
 
-BaselineCheck check_baseline_trajectory(const RobotModel& robot, TrueGeometry& geometry,
-                                        const TimedPath& path, const BaselineCheckOptions& o) {
-  const SampledTrajectory s = path.sample(o.sample_period);
-  BaselineCheck check;
-  check.samples = s.samples();
-  // Per obstacle: scene objects, body parts by name, and "self".
-  std::map<std::string, BaselineDistance> by_obstacle;
-  char line[256];
-  int limit_samples = 0, speed_samples = 0, accel_samples = 0;
-  std::string first_limit;
-  for (int j = 0; j < s.samples(); ++j) {
-    const Eigen::VectorXd q = s.q.col(j);
-    geometry.set_posture(q);
-    for (int p = 0; p < geometry.pair_count(); ++p) {
-      if (!geometry.pair_active(p) || geometry.pair_is_grasp(p)) continue;
-      const GeometryPair& gp = geometry.pair(p);
-      const std::string key = gp.kind == PairKind::kRobotSelf ? "self" : gp.b_name;
-      BaselineDistance& bd = by_obstacle[key];
-      const double d = geometry.pair_distance(p, bd.distance);  // bound above bd: not closer
-      if (d < bd.distance) {
-        bd = {key, d, gp.a_name, s.t[j]};
-      }
-    }
-    for (Eigen::Index i = 0; i < q.size(); ++i) {
-      const double lim_excess = std::max(robot.q_min[i] - q[i], q[i] - robot.q_max[i]);
-      check.worst_limit_excess = std::max(check.worst_limit_excess, lim_excess);
-      if (lim_excess > o.slack && limit_samples++ == 0) {
-        std::snprintf(line, sizeof line, "position limit: joint %d at %.6f rad, t = %.3f s",
-                      static_cast<int>(i), q[i], s.t[j]);
-        first_limit = line;
-      }
-      const double vr = std::abs(s.qd(i, j)) / robot.omega_max[i];
-      const double ar = std::abs(s.qdd(i, j)) / robot.alpha_max[i];
-      check.peak_velocity_ratio = std::max(check.peak_velocity_ratio, vr);
-      check.peak_acceleration_ratio = std::max(check.peak_acceleration_ratio, ar);
-      if (std::abs(s.qd(i, j)) > robot.omega_max[i] + o.slack) ++speed_samples;
-      if (std::abs(s.qdd(i, j)) > robot.alpha_max[i] + o.slack) ++accel_samples;
-    }
-  }
-  for (auto& [name, bd] : by_obstacle) {
-    check.min_distance = std::min(check.min_distance, bd.distance);
-    if (bd.distance < o.distance_tolerance) {
-      std::snprintf(line, sizeof line, "collision %s / %s %.2f mm at %.3f s", bd.part.c_str(),
-                    name.c_str(), bd.distance * 1e3, bd.time);
-      check.violations.push_back(line);
-    }
-    check.distances.push_back(std::move(bd));
-  }
-  if (limit_samples > 0) check.violations.push_back(first_limit);
-  if (speed_samples > 0) {
-    std::snprintf(line, sizeof line, "velocity limit: %d samples, peak %.4f × ω_max", speed_samples,
-                  check.peak_velocity_ratio);
-    check.violations.push_back(line);
-  }
-  if (accel_samples > 0) {
-    std::snprintf(line, sizeof line, "acceleration limit: %d samples, peak %.4f × α_max",
-                  accel_samples, check.peak_acceleration_ratio);
-    check.violations.push_back(line);
-  }
-  return check;
+double TimedPath::waypoint_time(int j) const {
+  if (j < 0 || j > segments()) throw std::out_of_range("TimedPath::waypoint_time: no waypoint " + std::to_string(j));
+  return j < segments() ? start_[static_cast<size_t>(j)] : duration();
 }
 
 }  // namespace hump

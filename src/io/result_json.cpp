@@ -65,6 +65,8 @@ Json nlp_json(const NlpRecord& r, const ResultOptions& options) {
   out["variables"] = r.variables;
   out["constraints"] = r.constraints;
   out["iterations"] = r.iterations;
+  out["backend"] = std::string(to_string(r.backend));
+  out["fallbacks"] = r.fallbacks;
   out["objective"] = r.objective;
   out["max_violation"] = r.max_violation;
   out["solve_ms"] = options.wall_clock ? r.solve_ms : 0.0;

@@ -348,6 +348,11 @@ NlpRecord Reader::nlp(const Json& j) {
   r.variables = integer_at(j, "variables", 0, std::numeric_limits<int>::max());
   r.constraints = integer_at(j, "constraints", 0, std::numeric_limits<int>::max());
   r.iterations = integer_at(j, "iterations", 0, std::numeric_limits<int>::max());
+  // Written since session 4; older results are read without them.
+  if (j.contains("backend"))
+    r.backend = enum_at<SolverBackend>(j, "backend", 2, [](SolverBackend b) { return to_string(b); });
+  if (j.contains("fallbacks"))
+    r.fallbacks = integer_at(j, "fallbacks", 0, std::numeric_limits<int>::max());
   r.objective = number_or_null_at(j, "objective");
   r.max_violation = number_or_null_at(j, "max_violation");
   r.solve_ms = number_at(j, "solve_ms");

@@ -236,9 +236,17 @@ void expect_valid_plan(const Problem& p, int movement, BaselinePlanner planner, 
   EXPECT_LE(orientation_error(X, r.X_WP_goal), 1e-3 + 1e-9);
   // The sampled trajectory is at 1 ms.
   for (int j = 1; j < s.samples(); ++j) ASSERT_LE(s.t[j] - s.t[j - 1], 1e-3 + 1e-12);
-  // The verdict on a fresh true geometry at 1 ms: collision-free, inside every limit.
-  TrueGeometry geometry(p.robot, p.scene);
-  const BaselineCheck c = check_baseline_trajectory(p.robot, geometry, *r.path);
+  // Each phase ends at its goal, the last at the movement's.
+  ASSERT_FALSE(r.phases.empty());
+  Eigen::VectorXd q(p.robot.dof()), qd(p.robot.dof()), qdd(p.robot.dof());
+  for (const BaselinePhase& ph : r.phases) {
+    r.path->evaluate(ph.end_time, q, qd, qdd);
+    EXPECT_LT((q - ph.goal).norm(), 1e-12) << ph.name;
+  }
+  EXPECT_NEAR(r.phases.back().end_time, r.path->duration(), 1e-12);
+  // The verdict at 1 ms in the movement's scene state: collision-free but for the contacts
+  // the task intends, inside every limit.
+  const BaselineCheck c = check_baseline_result(p, movement, r);
   for (const std::string& v : c.violations) ADD_FAILURE() << to_string(planner) << ": " << v;
   EXPECT_GE(c.min_distance, 0.0);
   EXPECT_LE(c.peak_velocity_ratio, 1.0 + 1e-9);
@@ -270,7 +278,9 @@ TEST(PlanBaseline, TheWayRoundTheBallIsNotTheStraightSegment) {
   EXPECT_GE(r.raw_path.cols(), r.path->waypoints().cols());
 }
 
-TEST_P(EachPlanner, DrinkPickTransportToThePreGrasp) {
+TEST_P(EachPlanner, DrinkPickAllPhases) {
+  // Transport to the pre-grasp by the planner, approach and retreat along their straight
+  // segments when valid (else by the planner too).
   const Problem p = load("drink_pick.yaml");
   expect_valid_plan(p, 0, GetParam(), 1.0);
 }
@@ -352,15 +362,23 @@ TEST(PlanBaseline, SameSeedSamePathForRrtConnect) {
   EXPECT_EQ(a.raw_path, b.raw_path);
 }
 
-TEST(PlanBaseline, PlacesAreRefusedWithAReason) {
-  const Problem p = load("pick_place_move.yaml");
-  for (int m = 0; m < static_cast<int>(p.task.size()); ++m) {
-    if (p.task[static_cast<size_t>(m)].type != MovementType::kPlace) continue;
-    const BaselineResult r = plan_baseline(p, m, BaselinePlanner::kRrt, {});
-    EXPECT_FALSE(r.ok);
-    EXPECT_NE(r.failure.find("place"), std::string::npos);
-  }
+TEST(PlanBaseline, AnImpossibleTaskFailsWithTheMovementThatCannotBeDone) {
+  Problem p = load("pick_place_move.yaml");
+  // A place first: nothing is held.
+  Problem first = p;
+  first.task.erase(first.task.begin());
+  const BaselineResult r = plan_baseline(first, 0, BaselinePlanner::kRrt, {});
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.failure_phase, "task");
+  EXPECT_EQ(r.failure, "task: nothing is held to place");
+  // A later movement of a task whose place has no target: the earlier movement is named.
+  p.task[1].target = "nowhere";
+  const BaselineResult r2 = plan_baseline(p, 2, BaselinePlanner::kRrt, {});
+  EXPECT_FALSE(r2.ok);
+  EXPECT_NE(r2.failure.find("movement 1 (place_bottle): no target named nowhere"), std::string::npos) << r2.failure;
+  EXPECT_FALSE(check_baseline_result(p, 2, r2).clean());
   EXPECT_THROW(plan_baseline(p, 99, BaselinePlanner::kRrt, {}), std::invalid_argument);
+  EXPECT_THROW(check_baseline_result(p, 99, r2), std::invalid_argument);
 }
 
 }  // namespace

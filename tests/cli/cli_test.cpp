@@ -131,6 +131,31 @@ TEST(CliPlan, UnreachableTargetExitsWithThreeAndSaysWhere) {
   EXPECT_FALSE(std::filesystem::exists(dir / "bad.json"));
 }
 
+// --solver picks the backend of every NLP, and the result says which one answered.
+TEST(CliPlan, SolverOptionSetsTheBackendOfEveryNlp) {
+  const auto dir = fresh_dir("plan_solver");
+  const std::string scenario = std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/drink_pick.yaml";
+  for (const std::string backend : {"ipopt", "dense"}) {
+    const std::string out = (dir / (backend + ".json")).string();
+    const CliRun r = run_cli("plan " + scenario + " --solver " + backend + " -q -o " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.out;
+    std::ifstream in(out);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    int nlps = 0;
+    for (const auto& m : j["movements"])
+      for (const auto& n : m["nlps"]) {
+        ++nlps;
+        // A dense solve may hand over to IPOPT (its fallback), never the other way.
+        if (n["fallbacks"] == 0) EXPECT_EQ(n["backend"], backend) << n.dump();
+      }
+    EXPECT_GE(nlps, 3);
+  }
+  const CliRun bad = run_cli("plan " + scenario + " --solver mumps -o " + (dir / "x.json").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("mumps"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+}
+
 TEST(Cli, UnknownSubcommandAndOptionsAreInvalidInput) {
   EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
   EXPECT_EQ(run_cli("demo --no-such-option").exit_code, 2);

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 #include <numbers>
+#include <optional>
+#include <string_view>
 
 #include "hump/solve/solver.hpp"
 #include "hump/trajectory/timing.hpp"
@@ -62,5 +64,14 @@ struct PlannerSettings {
                                  .acceptable_tolerance = 1e-2, .max_iterations = 1000,
                                  .max_wall_time = 120.0};
 };
+
+/// Which solvers a plan uses: the settings as given (kDefault: target postures dense, bounce
+/// postures IPOPT), everything on IPOPT (the paper's reference), or everything dense (with the
+/// IPOPT fallback). `hump plan --solver`, `hump bench`'s hump-ipopt and hump-dense.
+enum class SolverChoice { kDefault, kIpopt, kDense };
+/// "default", "ipopt", "dense"; empty for anything else.
+std::optional<SolverChoice> solver_choice_from_string(std::string_view name);
+/// Sets both NLP kinds' backend as `choice` says (kDefault leaves them), nothing else.
+void apply_solver_choice(PlannerSettings& settings, SolverChoice choice);
 
 }  // namespace hump
