@@ -161,7 +161,8 @@ void run_bounce(benchmark::State& state, const std::string& scenario, const std:
 
 // check_phase on the transport the plan returned, and how many of its pairs ever come near: the
 // room a conservative screening of pairs (as the bounce NLP screens its constraints) would have.
-void run_check(benchmark::State& state, const std::string& scenario, const std::string& movement) {
+void run_check(benchmark::State& state, const std::string& scenario, const std::string& movement,
+               bool screen_pairs) {
   const Prepared& p = prepared(scenario, movement);
   const hump::MovementResult& m =
       p.plan.movements[static_cast<size_t>(hump::bench::movement_index(p.problem, movement))];
@@ -179,8 +180,9 @@ void run_check(benchmark::State& state, const std::string& scenario, const std::
   bool ok = true;
   for (auto _ : state) {
     const double cpu0 = hump::bench::process_cpu_ms();
-    const hump::PhaseCheck c = hump::check_phase(tran->trajectory, steps, factor, p.kin, cs,
-                                                 p.problem.robot.q_min, p.problem.robot.q_max);
+    const hump::PhaseCheck c =
+        hump::check_phase(tran->trajectory, steps, factor, p.kin, cs, p.problem.robot.q_min,
+                          p.problem.robot.q_max, 1e-9, screen_pairs);
     ms.push_back(hump::bench::process_cpu_ms() - cpu0);
     ok = ok && c.ok;
     benchmark::DoNotOptimize(c.min_clearance);
@@ -330,13 +332,17 @@ void register_all() {
           ->UseRealTime()
           ->ComputeStatistics("min", smallest)
           ->Iterations(iterations_or(backend == SolverBackend::kDense ? 20 : 5));
+  // Screened (the planner's) and exhaustive (every pair at every sample): the same verdict,
+  // their ratio is what the screening saves.
   for (const NlpCase& c : kChecks)
-    benchmark::RegisterBenchmark((std::string("Check/transport/") + c.label).c_str(),
-                                 [c](benchmark::State& s) { run_check(s, c.scenario, c.movement); })
-        ->Unit(benchmark::kMillisecond)
-        ->UseRealTime()
-        ->ComputeStatistics("min", smallest)
-        ->Iterations(iterations_or(20));
+    for (const bool screen : {true, false})
+      benchmark::RegisterBenchmark(
+          (std::string("Check/transport/") + c.label + (screen ? "/screened" : "/exhaustive")).c_str(),
+          [c, screen](benchmark::State& s) { run_check(s, c.scenario, c.movement, screen); })
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->ComputeStatistics("min", smallest)
+          ->Iterations(iterations_or(20));
   const std::pair<const char*, hump::SolverChoice> choices[] = {
       {"default", hump::SolverChoice::kDefault},
       {"dense", hump::SolverChoice::kDense},

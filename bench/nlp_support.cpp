@@ -76,20 +76,6 @@ double process_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSettings& s) {
-  TimingOptions o;
-  o.n_min = s.n_min;
-  o.n_max = s.n_max;
-  o.q_min = robot.q_min;
-  o.q_max = robot.q_max;
-  o.lambda = s.lambda.size() == robot.dof() ? s.lambda : Eigen::VectorXd::Ones(robot.dof());
-  o.omega_max = robot.omega_max;
-  o.alpha_max = robot.alpha_max;
-  o.units = s.timing_units;
-  o.epsilon_t = s.epsilon_t;
-  return o;
-}
-
 int movement_index(const Problem& problem, const std::string& name) {
   for (size_t i = 0; i < problem.task.size(); ++i)
     if (problem.task[i].name == name) return static_cast<int>(i);

@@ -11,6 +11,7 @@
 #include "hump/plan/bounce_posture.hpp"
 #include "hump/plan/hand_posture.hpp"
 #include "hump/plan/plan_result.hpp"
+#include "hump/plan/planner.hpp"
 #include "hump/plan/problem.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/trajectory/timing.hpp"
@@ -27,10 +28,6 @@ inline double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 /// CPU time of the process so far (ms, every thread): beside the wall clock it shows how much
 /// of a run's time went to other processes on a shared machine.
 double process_cpu_ms();
-
-/// The planner's TimingOptions for a robot and settings (planner.cpp's timing_options; not
-/// public, so repeated here — the report asks for it to be exposed).
-TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSettings& settings);
 
 /// What the planner had in hand when it planned movement `index` of `plan`, and the NLPs of
 /// that movement's transport: its target posture request and, given the transport's end from

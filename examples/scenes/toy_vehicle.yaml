@@ -34,13 +34,27 @@ objects:
   - name: wheel_2
     position: [-905, 105, 920]
     shape: {type: box, size: [140, 140, 40]}
-  # Base plate 30 × 499 × 500 in its own frame, turned about y so that it lies flat: 500 (x)
-  # × 499 (y) × 30 (z), top at z = 1128. A support: a placed column goes into its holes (the
-  # holes themselves are not modelled; the held column may enter the plate at a place).
-  - name: base_plate
-    position: [-550, 25, 1113]
-    euler_zyx: [0, 90, 0]
-    shape: {type: box, size: [30, 499, 500]}
+  # Base plate 30 × 499 × 500 in its own frame, lying flat: x −800…−300, y −224.5…274.5,
+  # z 1098…1128 (top at 1128). It is four boxes around the engage hole, a 136 × 136 mm square
+  # through the plate centred on (−553.3, 203.7): a 90 × 90 column fits it at any yaw (its
+  # half-diagonal is 63.6 mm) with room for the hand's 1.4° tilt over the column's 170 mm
+  # half-height, so the placed column really stands in a hole, 28 mm deep, clear of its walls.
+  # (The plate's edge at y = 274.5 leaves a 2.8 mm wall east of it.) The other holes are not used and not modelled.
+  - name: base_plate_south   # x −800…−621.3
+    position: [-710.65, 25, 1113]
+    shape: {type: box, size: [178.7, 499, 30]}
+    support: true
+  - name: base_plate_north   # x −485.3…−300
+    position: [-392.65, 25, 1113]
+    shape: {type: box, size: [185.3, 499, 30]}
+    support: true
+  - name: base_plate_west    # beside the hole, y −224.5…135.7
+    position: [-553.3, -44.4, 1113]
+    shape: {type: box, size: [136, 360.2, 30]}
+    support: true
+  - name: base_plate_east    # beside the hole, y 271.7…274.5
+    position: [-553.3, 273.1, 1113]
+    shape: {type: box, size: [136, 2.8, 30]}
     support: true
   # The magenta column, held upright by the human at the exchange position. Its centre is the
   # published grasp point (-794, 570, 1283): the hand grasps the column's middle.

@@ -81,20 +81,31 @@ void ClearanceSet::add_pairs(ObstacleKind kind, double clearance,
   }
 }
 
-void ClearanceSet::evaluate(const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g) const {
-  for (int k = 0; k < size(); ++k) {
-    const ClearancePair& p = pairs_[k];
-    const CollisionSphere& s = spheres_[p.sphere];
-    if (p.self()) {
-      const CollisionSphere& t = spheres_[p.other_sphere];
-      g[k] = (sphere_center(data, s) - sphere_center(data, t)).norm() - s.radius - t.radius -
-             p.clearance;
-      continue;
-    }
-    const Obstacle& o = obstacles_[p.obstacle];
-    g[k] = signed_distance(o.shape, o.X_WO, sphere_center(data, s)).distance - s.radius -
+void ClearanceSet::centres(const KinematicsData& data, std::vector<Eigen::Vector3d>& out) const {
+  out.resize(spheres_.size());
+  for (size_t s = 0; s < spheres_.size(); ++s) out[s] = sphere_center(data, spheres_[s]);
+}
+
+template <class Centre>
+double ClearanceSet::pair_value(int k, const Centre& centre) const {
+  const ClearancePair& p = pairs_[k];
+  const CollisionSphere& s = spheres_[p.sphere];
+  if (p.self()) {
+    const CollisionSphere& t = spheres_[p.other_sphere];
+    return (centre(p.sphere) - centre(p.other_sphere)).norm() - s.radius - t.radius -
            p.clearance;
   }
+  const Obstacle& o = obstacles_[p.obstacle];
+  return signed_distance(o.shape, o.X_WO, centre(p.sphere)).distance - s.radius - p.clearance;
+}
+
+double ClearanceSet::value(int k, const std::vector<Eigen::Vector3d>& c) const {
+  return pair_value(k, [&](int s) -> const Eigen::Vector3d& { return c[static_cast<size_t>(s)]; });
+}
+
+void ClearanceSet::evaluate(const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g) const {
+  const auto centre = [&](int s) { return sphere_center(data, spheres_[static_cast<size_t>(s)]); };
+  for (int k = 0; k < size(); ++k) g[k] = pair_value(k, centre);
 }
 
 void ClearanceSet::evaluate(const Kinematics& kin, const KinematicsData& data,

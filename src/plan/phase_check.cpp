@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
@@ -9,17 +10,33 @@ namespace hump {
 
 PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinematics& kin,
                        const ClearanceSet& clearances, const Eigen::VectorXd& q_min,
-                       const Eigen::VectorXd& q_max, double limit_slack) {
+                       const Eigen::VectorXd& q_max, double limit_slack, bool screen_pairs) {
   PhaseCheck out;
   const int intervals = std::max(1, steps) * std::max(1, factor);
   const double T = phase.duration();
   const double h = T / intervals;
   KinematicsData data = kin.make_data();
   JointSample sample;
-  Eigen::VectorXd g(clearances.size());
   std::vector<JointSample> at(static_cast<size_t>(intervals) + 1);
   const Eigen::Index dof = q_min.size();
   Eigen::VectorXd max_acc = Eigen::VectorXd::Zero(dof), max_jerk = Eigen::VectorXd::Zero(dof);
+  // Pair screening: g_k is 1-Lipschitz in each of its sphere centres, so since its last
+  // evaluation it can have fallen by at most how far its spheres travelled (the sum of their
+  // chord lengths bounds it at the samples). A pair whose bound stays above the smallest g seen
+  // so far cannot set the minimum or fail, and is not evaluated: the result is the exhaustive
+  // one, bit for bit (tests/plan/phase_check_test.cpp compares them).
+  const auto n_spheres = clearances.spheres().size();
+  const auto n_pairs = static_cast<size_t>(clearances.size());
+  std::vector<Eigen::Vector3d> centres, previous;
+  std::vector<double> travelled(n_spheres, 0.0);  // path of each sphere centre so far (m)
+  // Not yet evaluated: −∞, so the bound never skips it.
+  std::vector<double> g_last(n_pairs, -std::numeric_limits<double>::infinity());
+  std::vector<double> travel_last(n_pairs, 0.0);
+  const auto travel = [&](const ClearancePair& p) {
+    return travelled[static_cast<size_t>(p.sphere)] +
+           (p.self() ? travelled[static_cast<size_t>(p.other_sphere)] : 0.0);
+  };
+  constexpr double kRoundoff = 1e-9;  // m, far above the rounding of g
   for (int i = 0; i <= intervals; ++i) {
     const double tau = static_cast<double>(i) / intervals;
     const double t = tau * T;
@@ -28,11 +45,22 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     max_acc = max_acc.cwiseMax(sample.qdd.cwiseAbs());
     max_jerk = max_jerk.cwiseMax(sample.qddd.cwiseAbs());
     kin.forward(sample.q, data);
-    clearances.evaluate(data, g);
+    clearances.centres(data, centres);
+    if (i > 0)
+      for (size_t s = 0; s < n_spheres; ++s) travelled[s] += (centres[s] - previous[s]).norm();
+    std::swap(centres, previous);  // previous = this sample's centres
     for (int k = 0; k < clearances.size(); ++k) {
-      if (tau > clearances.pairs()[k].active_until + 1e-12) continue;
-      if (g[k] < out.min_clearance) {
-        out.min_clearance = g[k];
+      const ClearancePair& pair = clearances.pairs()[static_cast<size_t>(k)];
+      if (tau > pair.active_until + 1e-12) continue;
+      const auto kk = static_cast<size_t>(k);
+      if (screen_pairs &&
+          g_last[kk] - (travel(pair) - travel_last[kk]) - kRoundoff > out.min_clearance)
+        continue;
+      const double g = clearances.value(k, previous);
+      g_last[kk] = g;
+      travel_last[kk] = travel(pair);
+      if (g < out.min_clearance) {
+        out.min_clearance = g;
         out.min_pair = clearances.pair_name(k);
         out.min_time = t;
       }

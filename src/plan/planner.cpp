@@ -41,20 +41,6 @@ struct Context {
   double transport_margin = 0.0;
 };
 
-TimingOptions timing_options(const RobotModel& robot, const PlannerSettings& s) {
-  TimingOptions o;
-  o.n_min = s.n_min;
-  o.n_max = s.n_max;
-  o.q_min = robot.q_min;
-  o.q_max = robot.q_max;
-  o.lambda = s.lambda.size() == robot.dof() ? s.lambda : Eigen::VectorXd::Ones(robot.dof());
-  o.omega_max = robot.omega_max;
-  o.alpha_max = robot.alpha_max;
-  o.units = s.timing_units;
-  o.epsilon_t = s.epsilon_t;
-  return o;
-}
-
 // A failure of the current movement, recorded where it happened.
 struct Failure {
   std::string phase, nlp, reason;
@@ -618,9 +604,23 @@ MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& 
 
 }  // namespace
 
+TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSettings& s) {
+  TimingOptions o;
+  o.n_min = s.n_min;
+  o.n_max = s.n_max;
+  o.q_min = robot.q_min;
+  o.q_max = robot.q_max;
+  o.lambda = s.lambda.size() == robot.dof() ? s.lambda : Eigen::VectorXd::Ones(robot.dof());
+  o.omega_max = robot.omega_max;
+  o.alpha_max = robot.alpha_max;
+  o.units = s.timing_units;
+  o.epsilon_t = s.epsilon_t;
+  return o;
+}
+
 Plan plan_task(const Problem& problem) {
   Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
-            timing_options(problem.robot, problem.settings),
+            planner_timing_options(problem.robot, problem.settings),
             problem.settings.target_clearance_margin};
   Plan plan;
   JointState state = JointState::at_rest(problem.start_posture);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/example_problem.hpp"
 #include "hump/baselines/baselines.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/hand_posture.hpp"
@@ -18,16 +19,8 @@
 namespace hump {
 namespace {
 
-Problem load(const std::string& name) {
-  return read_scenario_file(std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/" + name);
-}
-
-Eigen::Isometry3d palm_pose(const RobotModel& robot, const Eigen::VectorXd& q) {
-  const Kinematics kin(robot);
-  KinematicsData data = kin.make_data();
-  kin.forward(q, data);
-  return data.X_WF[static_cast<size_t>(kin.palm_frame())];
-}
+using test::load_example;
+using test::palm_pose;
 
 BaselineOptions quick(std::optional<Eigen::VectorXd> start = std::nullopt) {
   BaselineOptions o;
@@ -60,7 +53,7 @@ bool has(const std::vector<std::string>& v, const std::string& s) {
 }
 
 TEST(BaselineTask, DrinkPickPlansEveryPhaseAndLiftsTheBottle) {
-  const Problem p = load("drink_pick.yaml");
+  const Problem p = load_example("drink_pick.yaml");
   const BaselineResult r = plan_baseline(p, 0, BaselinePlanner::kRrtConnect, quick());
   ASSERT_TRUE(r.ok) << r.failure;
   ASSERT_EQ(r.phases.size(), 3u);
@@ -125,7 +118,7 @@ TEST(BaselineTask, DrinkPickPlansEveryPhaseAndLiftsTheBottle) {
 }
 
 TEST(BaselineTask, PickPlaceMoveChainsTheMovementsAndPutsTheBottleOnItsTarget) {
-  const Problem p = load("pick_place_move.yaml");
+  const Problem p = load_example("pick_place_move.yaml");
   const Object& bottle = *p.scene.find_object("bottle");
   const Eigen::Isometry3d X_OG = p.find_grasp("bottle")->X_OG;
   const Eigen::Isometry3d X_WT1 = p.scene.find_target("T1")->X_WT;
@@ -165,7 +158,7 @@ TEST(BaselineTask, PickPlaceMoveChainsTheMovementsAndPutsTheBottleOnItsTarget) {
 TEST(BaselineTask, TheCarriedBottleIsAnObstacleForThePlannerAndTheCheck) {
   // A block inside the volume the bottle takes at T1, clear of the hand: a place that did not
   // carry the bottle would not notice it.
-  const Problem p = load("pick_place_move.yaml");
+  const Problem p = load_example("pick_place_move.yaml");
   const BaselineResult pick = plan_baseline(p, 0, BaselinePlanner::kRrtConnect, quick());
   ASSERT_TRUE(pick.ok) << pick.failure;
   const BaselineResult place = plan_baseline(p, 1, BaselinePlanner::kRrtConnect, quick(pick.goal));
@@ -200,7 +193,7 @@ TEST(BaselineTask, TheCarriedBottleIsAnObstacleForThePlannerAndTheCheck) {
 }
 
 TEST(BaselineTask, TheGraspAllowanceCoversHandPartsOnlyAndNotTooDeep) {
-  const Problem p = load("drink_pick.yaml");
+  const Problem p = load_example("drink_pick.yaml");
   const BaselineResult r = plan_baseline(p, 0, BaselinePlanner::kRrtConnect, quick());
   ASSERT_TRUE(r.ok) << r.failure;
   // The bottle, as a ball in the forearm at the grasp, with the same grasp frame: the hand's
@@ -243,7 +236,7 @@ TEST(BaselineTask, TheGraspAllowanceCoversHandPartsOnlyAndNotTooDeep) {
 }
 
 TEST(BaselineTask, APickWithoutRetreatLeavesTheLiftOffToTheNextMovement) {
-  Problem p = load("pick_place_move.yaml");
+  Problem p = load_example("pick_place_move.yaml");
   p.task[0].retreat.reset();
   const BaselineResult pick = plan_baseline(p, 0, BaselinePlanner::kRrtConnect, quick());
   ASSERT_TRUE(pick.ok) << pick.failure;

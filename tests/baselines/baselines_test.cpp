@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../support/example_problem.hpp"
 #include "hump/baselines/baselines.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/robot/kinematics.hpp"
@@ -16,16 +17,8 @@
 namespace hump {
 namespace {
 
-Problem load(const std::string& name) {
-  return read_scenario_file(std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/" + name);
-}
-
-Eigen::Isometry3d palm_pose(const RobotModel& robot, const Eigen::VectorXd& q) {
-  const Kinematics kin(robot);
-  KinematicsData data = kin.make_data();
-  kin.forward(q, data);
-  return data.X_WF[static_cast<size_t>(kin.palm_frame())];
-}
+using test::load_example;
+using test::palm_pose;
 
 double orientation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return (a.linear().col(0) - b.linear().col(0)).squaredNorm() +
@@ -36,7 +29,7 @@ double orientation_error(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
 // point (wrist, elbow or palm) of the midway posture, where it is clear of the start and of the
 // free scene's IK goal. The direct segment collides, so a planner has to go round it.
 Problem move_with_ball() {
-  Problem p = load("move_free.yaml");
+  Problem p = load_example("move_free.yaml");
   TrueGeometry free(p.robot, p.scene);
   const IkResult ik = solve_ik(p.robot, free, p.scene.find_target("front")->X_WT,
                                p.start_posture.tail(4), p.start_posture.head(p.robot.arm_dof()));
@@ -60,7 +53,7 @@ Problem move_with_ball() {
 }
 
 TEST(BaselineIk, ReachesThePoseInsideTheLimitsAndClear) {
-  const Problem p = load("move_free.yaml");
+  const Problem p = load_example("move_free.yaml");
   TrueGeometry geometry(p.robot, p.scene);
   const Eigen::Isometry3d X_WP = p.scene.find_target("front")->X_WT;
   IkOptions o;
@@ -82,7 +75,7 @@ TEST(BaselineIk, ReachesThePoseInsideTheLimitsAndClear) {
 
 TEST(BaselineIk, RandomRestartsReachPosesOfRandomPostures) {
   // Poses of known-reachable postures, from a far seed: only restarts and DLS get there.
-  const Problem p = load("move_free.yaml");
+  const Problem p = load_example("move_free.yaml");
   TrueGeometry geometry(p.robot, p.scene);
   std::mt19937_64 rng(7);
   int solved = 0, tried = 0;
@@ -109,7 +102,7 @@ TEST(BaselineIk, RandomRestartsReachPosesOfRandomPostures) {
 TEST(BaselineResolution, NoKeyPointMovesMoreThanTheBound) {
   // The motion resolution rests on |Δp| ≤ L·‖Δθ‖: try it on random postures and steps, for
   // every key point and the far corners of the palm box.
-  const Problem p = load("move_free.yaml");
+  const Problem p = load_example("move_free.yaml");
   const RobotModel& robot = p.robot;
   const double L = baseline_displacement_bound(robot);
   EXPECT_GT(L, 1.0);
@@ -141,7 +134,7 @@ TEST(BaselineResolution, NoKeyPointMovesMoreThanTheBound) {
 }
 
 TEST(TimedPath, TrapezoidsKeepTheLimitsAndStopAtWaypoints) {
-  const Problem p = load("move_free.yaml");
+  const Problem p = load_example("move_free.yaml");
   const RobotModel& robot = p.robot;
   Eigen::MatrixXd w(robot.dof(), 3);
   w.col(0) = robot.home;
@@ -192,7 +185,7 @@ TEST(BaselineCheck, FindsCollisionsAndLimitViolations) {
   // check exceed the velocity limit. The check must say so.
   const Problem p = move_with_ball();
   // The free scene's goal, the one move_with_ball() placed the ball for.
-  const Problem free_p = load("move_free.yaml");
+  const Problem free_p = load_example("move_free.yaml");
   TrueGeometry free_g(free_p.robot, free_p.scene);
   const IkResult ik = solve_ik(p.robot, free_g, p.scene.find_target("front")->X_WT,
                                p.start_posture.tail(4), p.start_posture.head(p.robot.arm_dof()));
@@ -281,7 +274,7 @@ TEST(PlanBaseline, TheWayRoundTheBallIsNotTheStraightSegment) {
 TEST_P(EachPlanner, DrinkPickAllPhases) {
   // Transport to the pre-grasp by the planner, approach and retreat along their straight
   // segments when valid (else by the planner too).
-  const Problem p = load("drink_pick.yaml");
+  const Problem p = load_example("drink_pick.yaml");
   expect_valid_plan(p, 0, GetParam(), 1.0);
 }
 
@@ -292,7 +285,7 @@ INSTANTIATE_TEST_SUITE_P(Ompl, EachPlanner,
                          [](const ::testing::TestParamInfo<BaselinePlanner>& tp) { return std::string(to_string(tp.param)); });
 
 TEST(PlanBaseline, GoalInsideAnObstacleFailsWithAReason) {
-  Problem p = load("move_free.yaml");
+  Problem p = load_example("move_free.yaml");
   Object block;
   block.name = "block";
   block.X_WO = p.scene.find_target("front")->X_WT;
@@ -307,7 +300,7 @@ TEST(PlanBaseline, GoalInsideAnObstacleFailsWithAReason) {
 TEST(PlanBaseline, MoveToAPostureWithANewHandMovesTheHandFirst) {
   // A move to a joint posture with another hand posture: the hand opens at the start's arm
   // posture, then the arm moves with the new hand; the whole trajectory passes the check.
-  Problem p = load("move_free.yaml");
+  Problem p = load_example("move_free.yaml");
   const int n = p.robot.arm_dof();
   Eigen::VectorXd goal = p.start_posture;
   goal.head(n) += Eigen::VectorXd::Constant(n, 0.15).cwiseMin(p.robot.q_max.head(n) - goal.head(n));
@@ -363,7 +356,7 @@ TEST(PlanBaseline, SameSeedSamePathForRrtConnect) {
 }
 
 TEST(PlanBaseline, AnImpossibleTaskFailsWithTheMovementThatCannotBeDone) {
-  Problem p = load("pick_place_move.yaml");
+  Problem p = load_example("pick_place_move.yaml");
   // A place first: nothing is held.
   Problem first = p;
   first.task.erase(first.task.begin());

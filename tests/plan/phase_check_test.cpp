@@ -3,8 +3,14 @@
 // without rejecting a joint that rests on its stop.
 #include <gtest/gtest.h>
 
+#include <random>
+
+#include "../support/property_env.hpp"
+#include "../support/random_posture.hpp"
+#include "hump/io/scenario_file.hpp"
 #include "hump/plan/collision_set.hpp"
 #include "hump/plan/phase_check.hpp"
+#include "hump/plan/target_posture.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/kinematics.hpp"
 
@@ -76,6 +82,52 @@ TEST(PhaseCheck, AJointLeavingItsStopPasses) {
   Eigen::VectorXd q_min = f.robot.q_min;
   q_min[spread] += 1e-4;
   EXPECT_FALSE(check_phase(p, 10, 10, f.kin, f.none, q_min, f.robot.q_max).ok);
+}
+
+// The pair screening never changes the verdict: on seeded random movements through the drink
+// scene (bottles, cups, table, torso), with random activity windows and self pairs, the
+// screened check returns exactly what evaluating every pair at every sample returns.
+// HUMP_PROPERTY_CASES / _SEED override 300 / 57.
+TEST(PhaseCheck, PairScreeningGivesTheExhaustiveResult) {
+  const Problem problem = read_scenario_file(std::string(HUMP_SOURCE_DIR) +
+                                             "/examples/scenarios/drink_serving.yaml");
+  const Kinematics kin(problem.robot);
+  const ClearanceSet all = make_target_clearances(problem.robot, problem.scene, {}, problem.settings);
+  ASSERT_GT(all.size(), 100);
+  std::mt19937 rng(test::property_seed(57));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int cases = test::property_cases(300);
+  int collide = 0, clear = 0;
+  for (int i = 0; i < cases; ++i) {
+    ClearanceSet set = all;
+    set.clear_pairs();
+    for (ClearancePair p : all.pairs()) {
+      if (unit(rng) < 0.2) p.active_until = unit(rng);
+      if (unit(rng) < 0.02) p.other_sphere = (p.sphere + 7) % static_cast<int>(all.spheres().size());
+      p.clearance = 0.05 * unit(rng);
+      set.add_pair(p);
+    }
+    JointState start = JointState::at_rest(test::random_posture(problem.robot, rng));
+    for (Eigen::Index j = 0; j < start.qd.size(); ++j) start.qd[j] = 0.4 * (unit(rng) - 0.5);
+    const Phase phase = Phase::direct(
+        start, JointState::at_rest(test::random_posture(problem.robot, rng)), 0.5 + 3.0 * unit(rng));
+    const int steps = 5 + static_cast<int>(20 * unit(rng));
+    const PhaseCheck fast = check_phase(phase, steps, 10, kin, set, problem.robot.q_min,
+                                        problem.robot.q_max, 1e-9, true);
+    const PhaseCheck slow = check_phase(phase, steps, 10, kin, set, problem.robot.q_min,
+                                        problem.robot.q_max, 1e-9, false);
+    ASSERT_EQ(fast.ok, slow.ok) << "case " << i;
+    ASSERT_EQ(fast.min_clearance, slow.min_clearance) << "case " << i;
+    ASSERT_EQ(fast.min_pair, slow.min_pair) << "case " << i;
+    ASSERT_EQ(fast.min_time, slow.min_time) << "case " << i;
+    ASSERT_EQ(fast.reason, slow.reason) << "case " << i;
+    (slow.min_clearance < 0.0 ? collide : clear) += 1;
+  }
+  // Both verdicts occur, so the comparison covers failing and passing movements.
+  EXPECT_GT(collide, cases / 10);
+  EXPECT_GT(clear, 0);
+  RecordProperty("collide", collide);
+  RecordProperty("clear", clear);
 }
 
 }  // namespace

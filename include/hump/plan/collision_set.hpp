@@ -74,6 +74,11 @@ class ClearanceSet {
 
   /// g_k for every pair at the posture of `data` (kin.forward() done).
   void evaluate(const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g) const;
+  /// Every sphere's world centre at the posture of `data`, in spheres() order.
+  void centres(const KinematicsData& data, std::vector<Eigen::Vector3d>& out) const;
+  /// g_k of one pair from the centres of centres(). It is 1-Lipschitz in each sphere centre
+  /// (exact signed distances), which lets a check skip a pair its spheres cannot have reached.
+  double value(int k, const std::vector<Eigen::Vector3d>& centres) const;
   /// g and the dense Jacobian dg/dq (pairs × dof).
   void evaluate(const Kinematics& kin, const KinematicsData& data, Eigen::Ref<Eigen::VectorXd> g,
                 Eigen::Ref<Eigen::MatrixXd> J) const;
@@ -82,6 +87,10 @@ class ClearanceSet {
   std::string pair_name(int k) const;
 
  private:
+  // g_k with sphere centres from centre(index): one formula for both evaluate() and value().
+  template <class Centre>
+  double pair_value(int k, const Centre& centre) const;
+
   std::vector<CollisionSphere> spheres_;
   std::vector<Obstacle> obstacles_;
   std::vector<ClearancePair> pairs_;

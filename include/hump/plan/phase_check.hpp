@@ -22,9 +22,12 @@ struct PhaseCheck {
 /// Samples `phase` at steps·factor + 1 instants; a pair counts where τ ≤ its active_until.
 /// Joint limits are checked against [q_min, q_max] with `limit_slack` (rad) tolerance, at the
 /// samples and between them (an interval near a limit is bounded by Taylor polynomials with
-/// the phase's largest jerk from both of its ends).
+/// the phase's largest jerk from both of its ends). `screen_pairs` skips the pairs that
+/// provably cannot set the minimum (same result, fewer distance evaluations); false evaluates
+/// every pair at every sample, the reference the screening is tested against.
 PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinematics& kin,
                        const ClearanceSet& clearances, const Eigen::VectorXd& q_min,
-                       const Eigen::VectorXd& q_max, double limit_slack = 1e-9);
+                       const Eigen::VectorXd& q_max, double limit_slack = 1e-9,
+                       bool screen_pairs = true);
 
 }  // namespace hump

@@ -14,4 +14,8 @@ namespace hump {
 /// that does not exist). Deterministic: same problem, same plan (but for solve_ms).
 Plan plan_task(const Problem& problem);
 
+/// The timing law's options (32)–(37) the planner uses for this robot and these settings:
+/// N_steps bounds, joint limits and weights, ω_max, α_max, ε_t.
+TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSettings& s);
+
 }  // namespace hump
