@@ -72,7 +72,22 @@ int run_experiments(const ExperimentsArgs& args) {
       std::cout << ", " << static_cast<long>(plan.solve_ms) << " ms\n";
     }
   }
-  write_file_atomically(index.string(), experiments_index_html(rows, !args.no_wall_clock));
+  // The comparison with the sampling-based planners, when the repository's page is there:
+  // its figure is copied next to the index (a page that moves keeps its figure).
+  std::optional<BenchmarksLink> benchmarks;
+  const fs::path docs = fs::path(args.examples) / ".." / "docs";
+  const fs::path figure = docs / "figures" / "bench_solve_times.svg";
+  if (fs::exists(docs / "benchmarks.md") && fs::exists(figure)) {
+    std::error_code ec;
+    fs::copy_file(figure, fs::path(args.out) / figure.filename(),
+                  fs::copy_options::overwrite_existing, ec);
+    if (!ec)
+      benchmarks = BenchmarksLink{
+          fs::relative(docs / "benchmarks.md", fs::absolute(args.out)).generic_string(),
+          figure.filename().string()};
+  }
+  write_file_atomically(index.string(),
+                        experiments_index_html(rows, !args.no_wall_clock, benchmarks));
   if (!args.quiet) std::cout << "wrote " << index.string() << "\n";
   return all_expected ? kExitOk : kExitNoSolution;
 }

@@ -204,7 +204,8 @@ void obstacle_row(std::ostringstream& h, const ExperimentSummary& row, bool wall
 
 }  // namespace
 
-std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock) {
+std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock,
+                                   const std::optional<BenchmarksLink>& benchmarks) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"generator\" content=\"hump experiments\"><title>HUMP: the paper's "
@@ -240,6 +241,16 @@ std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, b
     for (const ExperimentSummary& r : rows)
       if (r.experiment->group == "obstacle_study") obstacle_row(h, r, wall_clock);
     h << "</table>\n";
+  }
+  if (benchmarks) {
+    h << "<h2>Beside RRT, RRTConnect, RRT*, PRM and PRM* (Tables 1–9)</h2>\n<p>The same "
+         "movements planned by the sampling-based planners of OMPL, in one run with HUMP: "
+         "solve times, success, NJS and NMU, with the paper's tables beside, in <a href=\""
+      << xml_escape(benchmarks->page) << "\">docs/benchmarks.md</a> (scripts/benchmarks "
+         "regenerates it).</p>\n<p><img src=\""
+      << xml_escape(benchmarks->figure)
+      << "\" alt=\"Solve time of every trial per movement and planner, log scale\" "
+         "style=\"max-width:100%\"></p>\n";
   }
   h << "</body></html>\n";
   return h.str();
