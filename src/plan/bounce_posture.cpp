@@ -21,6 +21,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kActiveSlack = 1e-12;
 // Tolerance of the "direct movement within the true limits" check (rad).
 constexpr double kLimitSlack = 1e-9;
+// Initial barrier parameter of dense-backend solves (see solve_bounce_posture).
+constexpr double kDenseMuInit = 1e-4;
 
 // A joint frame of a kinematic chain: the frame, its joint and the coupling of its angle.
 struct ChainLink {
@@ -678,10 +680,19 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
     add_within(band);
   }
   out.solver_status = SolveStatus::kSolved;  // until IPOPT says otherwise
+  // Every solve starts near its answer (the least-cost point, the previous round's or the
+  // previous repair's answer). The dense backend has no restoration phase: with μ₀ = 0.1 its
+  // central path among hundreds of near-active rows left for postures of cost 3–7 rad² and did
+  // not come back (the toy vehicle's move: working-set rounds ended "infeasible"); a small μ₀
+  // keeps it near the start. (A first solve far from feasible fails with either μ₀: T2O4TY's
+  // place, where the IPOPT fallback takes over — with IPOPT's own μ₀: from 1e-4 it landed in
+  // worse local optima, tests/plan/bounce_agreement_test.cpp.)
+  SolverOptions solver = options;
+  if (solver.dense_mu_init <= 0.0) solver.dense_mu_init = std::min(solver.mu_init, kDenseMuInit);
   for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
     problem.set_working_set(working);
     problem.set_start(y);
-    const SolveResult r = solve(problem, options);
+    const SolveResult r = solve(problem, solver);
     ++out.solves;
     out.solver_status = r.status;
     out.record.iterations += r.iterations;

@@ -71,9 +71,13 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
   // a limit — how far a joint can pass the chord — is bounded from both ends by the Taylor
   // polynomials with the interval's jerk range [J⁻, J⁺], q(t) ≥ q_a + q̇_a t + ½q̈_a t² + J⁻t³/6
   // (and from the other end), evaluated across it. A joint leaving its stop (the spread) passes.
+  // That bound is exact for a jerk linear in t and O(h⁴) off otherwise (a stress reproducer
+  // passed q2's limit by 1.9e-8 rad with h = 51 ms), so such an interval is first split into
+  // kSplit pieces at exact samples of the closed form, and each piece is bounded: O(h⁴/kSplit⁴).
+  constexpr int kSplit = 8;
   const Eigen::VectorXd chord = h * h / 8.0 * (max_acc + h * max_jerk);
   const auto extreme = [&](const JointSample& a, const JointSample& b, Eigen::Index j,
-                           double sign) {  // sign −1: the lowest, +1: the highest value
+                           double sign, double span) {  // sign −1: lowest, +1: highest value
     // The interval's jerk range: its ends' values widened by how much it changes across it
     // (exact for a jerk linear in t, within O(h⁴) of q otherwise).
     const double change = std::abs(b.qddd[j] - a.qddd[j]);
@@ -81,7 +85,7 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     const double jerk_hi = std::max(a.qddd[j], b.qddd[j]) + change;
     double worst = -sign * 1e300;
     for (int m = 0; m <= 8; ++m) {
-      const double t = h * m / 8.0, r = h - t;
+      const double t = span * m / 8.0, r = span - t;
       const double from_a = a.q[j] + a.qd[j] * t + 0.5 * a.qdd[j] * t * t;
       const double from_b = b.q[j] - b.qd[j] * r + 0.5 * b.qdd[j] * r * r;
       // The lowest (highest) value the cubic remainder allows from each end.
@@ -92,6 +96,21 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     }
     return worst;
   };
+  std::vector<JointSample> pieces(kSplit + 1);
+  const auto refined = [&](int i, Eigen::Index j, double sign) {  // interval i, split
+    pieces.front() = at[static_cast<size_t>(i)];
+    pieces.back() = at[static_cast<size_t>(i) + 1];
+    for (int k = 1; k < kSplit; ++k) {
+      const double t = std::min(T, (i + static_cast<double>(k) / kSplit) * h);
+      phase.evaluate(t, pieces[static_cast<size_t>(k)]);
+    }
+    double worst = -sign * 1e300;
+    for (size_t k = 0; k < kSplit; ++k) {
+      const double e = extreme(pieces[k], pieces[k + 1], j, sign, h / kSplit);
+      worst = sign < 0 ? std::min(worst, e) : std::max(worst, e);
+    }
+    return worst;
+  };
   for (int i = 0; i <= intervals && out.ok; ++i) {
     const JointSample& a = at[static_cast<size_t>(i)];
     for (Eigen::Index j = 0; j < a.q.size() && out.ok; ++j) {
@@ -99,8 +118,8 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
       if (i < intervals) {
         const JointSample& b = at[static_cast<size_t>(i) + 1];
         const double lo = std::min(a.q[j], b.q[j]), hi = std::max(a.q[j], b.q[j]);
-        if (lo - chord[j] < q_min[j]) value = std::min(value, extreme(a, b, j, -1.0));
-        if (hi + chord[j] > q_max[j]) value = std::max(value, extreme(a, b, j, +1.0));
+        if (lo - chord[j] < q_min[j]) value = std::min(value, refined(i, j, -1.0));
+        if (hi + chord[j] > q_max[j]) value = std::max(value, refined(i, j, +1.0));
       }
       if (value < q_min[j] - limit_slack || value > q_max[j] + limit_slack ||
           a.q[j] < q_min[j] - limit_slack || a.q[j] > q_max[j] + limit_slack) {

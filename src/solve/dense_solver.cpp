@@ -8,8 +8,9 @@
 // is solved through its barrier subproblems (monotone μ, as IPOPT's monotone strategy). The
 // Newton system is condensed to n×n, (W + AᵀΣA + D_x)Δx − A_Eᵀ Δy = r, and factored densely,
 // so an iteration costs O(m n²) — nothing like a sparse factorisation of an (n + 2m)-sized
-// system. A backtracking line search on an ℓ1 merit function globalises; W is a damped BFGS
-// matrix (or the problem's exact Hessian, regularised until positive definite).
+// system. A backtracking line search on an ℓ1 merit function globalises, with second-order
+// corrections against the Maratos effect; W is a limited-memory damped BFGS matrix (or the
+// problem's exact Hessian, regularised until positive definite).
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
@@ -43,6 +44,9 @@ constexpr int kAcceptableIterations = 15;
 constexpr double kAcceptableViolation = 1e-2;
 constexpr double kMaxPenalty = 1e10;     // beyond it the constraints cannot be met: infeasible
 constexpr int kMaxBacktracks = 60;
+constexpr int kMemory = 6;           // quasi-Newton pairs kept (IPOPT's limited_memory_max_history)
+constexpr int kMaxCorrections = 4;  // second-order corrections per iteration (IPOPT: 4)
+constexpr double kKappaSoc = 0.99;  // … while each reduces the violation by this factor
 
 // Largest α ∈ (0, 1] with v + α dv ≥ (1 − τ) v for every entry (v > 0).
 double fraction_to_boundary(const Vec& v, const Vec& dv, double tau) {
@@ -75,7 +79,9 @@ class DenseInteriorPoint {
   void build_row_jacobians();
   double optimality_error(double mu) const;
   void compute_residuals();
-  bool compute_step(double mu);
+  bool factor_step_matrix();
+  bool solve_step(double mu, const Vec& r_p, const Vec& c_eq);
+  double primal_step_length(double tau) const;
   double merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, const Vec& s,
                double mu) const;
   void update_hessian(const Vec& step_x);
@@ -102,6 +108,7 @@ class DenseInteriorPoint {
   Mat jac_, a_, a_eq_;
   // Work arrays, sized once.
   Mat w_, k_, k_reg_, sigma_a_, kkt_;
+  Vec sigma_rp_, r_p_soc_, c_eq_soc_;
   Vec r_d_, r_p_, rhs_, dx_, ds_, dz_, dy_, dvl_, dvu_, sigma_, kkt_rhs_, kkt_sol_;
   Vec xt_, st_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_;
   Mat a_old_, a_eq_old_;
@@ -109,7 +116,7 @@ class DenseInteriorPoint {
   Eigen::LLT<Mat> llt_;
   Eigen::PartialPivLU<Mat> lu_;
   double penalty_ = 1.0;
-  bool hessian_scaled_ = false;
+  std::vector<Vec> memory_s_, memory_y_;
   bool exact_ = false;
 };
 
@@ -182,7 +189,8 @@ void DenseInteriorPoint::setup() {
   for (Vec* v : {&r_d_, &rhs_, &dx_, &dvl_, &dvu_, &xt_, &grad_old_, &lagrangian_step_,
                  &dist_l_, &dist_u_})
     v->resize(n_);
-  for (Vec* v : {&r_p_, &ds_, &dz_, &sigma_, &st_}) v->resize(mi_);
+  for (Vec* v : {&r_p_, &ds_, &dz_, &sigma_, &st_, &sigma_rp_, &r_p_soc_}) v->resize(mi_);
+  c_eq_soc_.resize(me_);
   dy_.resize(me_);
   llt_ = Eigen::LLT<Mat>(n_);
   lu_ = Eigen::PartialPivLU<Mat>(n_ + me_);
@@ -249,59 +257,57 @@ double DenseInteriorPoint::optimality_error(double mu) const {
   return std::max(err, comp / s_c);
 }
 
-// The condensed Newton step of the barrier problem for μ; false if it could not be factored.
-bool DenseInteriorPoint::compute_step(double mu) {
+// The condensed Newton matrix of the barrier problem for μ, factored; false if it could not be.
+bool DenseInteriorPoint::factor_step_matrix() {
   for (int j = 0; j < mi_; ++j) sigma_[j] = z_[j] / s_[j];
   sigma_a_ = sigma_.asDiagonal() * a_;
   k_ = w_;
   k_.noalias() += a_.transpose() * sigma_a_;
-  rhs_ = -grad_;
-  rhs_.noalias() += a_eq_.transpose() * y_;
-  // −Aᵀ(Σ r_p − μ/s) on the right-hand side.
-  for (int j = 0; j < mi_; ++j) st_[j] = mu / s_[j] - sigma_[j] * r_p_[j];  // st_ as scratch
-  rhs_.noalias() += a_.transpose() * st_;
-  for (int k : lower_) {
-    k_(k, k) += vl_[k] / dist_l_[k];
-    rhs_[k] += mu / dist_l_[k];
-  }
-  for (int k : upper_) {
-    k_(k, k) += vu_[k] / dist_u_[k];
-    rhs_[k] -= mu / dist_u_[k];
-  }
+  for (int k : lower_) k_(k, k) += vl_[k] / dist_l_[k];
+  for (int k : upper_) k_(k, k) += vu_[k] / dist_u_[k];
   // Regularise until K is positive definite (needed with an exact Hessian; BFGS keeps W ≻ 0).
   double delta = 0.0;
-  bool factored = false;
-  for (int attempt = 0; attempt < 30 && !factored; ++attempt) {
+  for (int attempt = 0; attempt < 30; ++attempt) {
     k_reg_ = k_;
     if (delta > 0.0) k_reg_.diagonal().array() += delta;
     llt_.compute(k_reg_);
     if (llt_.info() == Eigen::Success) {
-      if (me_ == 0) {
-        dx_ = llt_.solve(rhs_);
-        factored = dx_.allFinite();
-      } else {
-        // K ≻ 0 makes the saddle-point system nonsingular when A_E has full row rank.
-        kkt_.setZero();
-        kkt_.topLeftCorner(n_, n_) = k_reg_;
-        kkt_.topRightCorner(n_, me_) = -a_eq_.transpose();
-        kkt_.bottomLeftCorner(me_, n_) = a_eq_;
-        kkt_.bottomRightCorner(me_, me_).diagonal().setConstant(-1e-10);
-        kkt_rhs_.head(n_) = rhs_;
-        kkt_rhs_.tail(me_) = -c_eq_;
-        lu_.compute(kkt_);
-        kkt_sol_ = lu_.solve(kkt_rhs_);
-        factored = kkt_sol_.allFinite();
-        if (factored) {
-          dx_ = kkt_sol_.head(n_);
-          dy_ = kkt_sol_.tail(me_);
-        }
-      }
+      if (me_ == 0) return true;
+      // K ≻ 0 makes the saddle-point system nonsingular when A_E has full row rank.
+      kkt_.setZero();
+      kkt_.topLeftCorner(n_, n_) = k_reg_;
+      kkt_.topRightCorner(n_, me_) = -a_eq_.transpose();
+      kkt_.bottomLeftCorner(me_, n_) = a_eq_;
+      kkt_.bottomRightCorner(me_, me_).diagonal().setConstant(-1e-10);
+      lu_.compute(kkt_);
+      return true;
     }
     delta = delta == 0.0 ? 1e-8 * std::max(1.0, k_.diagonal().cwiseAbs().maxCoeff()) : delta * 10.0;
   }
-  if (!factored) return false;
-  if (!dx_.allFinite()) return false;
-  ds_ = r_p_;
+  return false;
+}
+
+// The step for primal residuals r_p = c − s and c_eq (the iterate's, or a second-order
+// correction's) with the factored matrix; false if it is not finite.
+bool DenseInteriorPoint::solve_step(double mu, const Vec& r_p, const Vec& c_eq) {
+  rhs_ = -grad_;
+  rhs_.noalias() += a_eq_.transpose() * y_;
+  // −Aᵀ(Σ r_p − μ/s) on the right-hand side.
+  for (int j = 0; j < mi_; ++j) sigma_rp_[j] = mu / s_[j] - sigma_[j] * r_p[j];
+  rhs_.noalias() += a_.transpose() * sigma_rp_;
+  for (int k : lower_) rhs_[k] += mu / dist_l_[k];
+  for (int k : upper_) rhs_[k] -= mu / dist_u_[k];
+  if (me_ == 0) {
+    dx_ = llt_.solve(rhs_);
+  } else {
+    kkt_rhs_.head(n_) = rhs_;
+    kkt_rhs_.tail(me_) = -c_eq;
+    kkt_sol_ = lu_.solve(kkt_rhs_);
+    dx_ = kkt_sol_.head(n_);
+    dy_ = kkt_sol_.tail(me_);
+  }
+  if (!dx_.allFinite() || !dy_.allFinite()) return false;
+  ds_ = r_p;
   ds_.noalias() += a_ * dx_;
   for (int j = 0; j < mi_; ++j) dz_[j] = mu / s_[j] - z_[j] - sigma_[j] * ds_[j];
   dvl_.setZero();
@@ -309,6 +315,16 @@ bool DenseInteriorPoint::compute_step(double mu) {
   for (int k : lower_) dvl_[k] = mu / dist_l_[k] - vl_[k] - vl_[k] / dist_l_[k] * dx_[k];
   for (int k : upper_) dvu_[k] = mu / dist_u_[k] - vu_[k] + vu_[k] / dist_u_[k] * dx_[k];
   return true;
+}
+
+// Fraction-to-the-boundary step for the slacks and the bounded variables along (dx, ds).
+double DenseInteriorPoint::primal_step_length(double tau) const {
+  double alpha = fraction_to_boundary(s_, ds_, tau);
+  for (int k : lower_)
+    if (dx_[k] < 0.0) alpha = std::min(alpha, -tau * dist_l_[k] / dx_[k]);
+  for (int k : upper_)
+    if (dx_[k] > 0.0) alpha = std::min(alpha, tau * dist_u_[k] / dx_[k]);
+  return alpha;
 }
 
 double DenseInteriorPoint::merit(double f, const Vec& c, const Vec& c_eq, const Vec& x,
@@ -321,7 +337,10 @@ double DenseInteriorPoint::merit(double f, const Vec& c, const Vec& c_eq, const 
   return f - mu * barrier + penalty_ * theta;
 }
 
-// Damped BFGS (Powell) on the Lagrangian's x-gradient; the first update scales W first.
+// Limited-memory damped BFGS (Powell) on the Lagrangian's x-gradient, as IPOPT's L-BFGS: W is
+// rebuilt from σI (σ = sᵀy/sᵀs of the newest pair) and the last kMemory pairs. A full-memory
+// BFGS kept pairs from far away and from nearly-zero steps and grew to ‖W‖ ~ 1e14 on the
+// bounce NLPs, stalling them.
 void DenseInteriorPoint::update_hessian(const Vec& step_x) {
   if (exact_) {
     Vec lambda = Vec::Zero(d_.m);
@@ -345,22 +364,30 @@ void DenseInteriorPoint::update_hessian(const Vec& step_x) {
   const double sy = step_x.dot(lagrangian_step_);
   const double ss = step_x.squaredNorm();
   if (ss <= 1e-300 || !std::isfinite(sy)) return;
-  if (!hessian_scaled_ && sy > 0.0) {
-    w_ = Mat::Identity(n_, n_) * (lagrangian_step_.squaredNorm() / sy);
-    hessian_scaled_ = true;
+  if (sy <= 1e-10 * std::sqrt(ss) * lagrangian_step_.norm()) return;  // no curvature: skip
+  memory_s_.push_back(step_x);
+  memory_y_.push_back(lagrangian_step_);
+  if (static_cast<int>(memory_s_.size()) > kMemory) {
+    memory_s_.erase(memory_s_.begin());
+    memory_y_.erase(memory_y_.begin());
   }
-  const Vec ws = w_ * step_x;
-  const double sws = step_x.dot(ws);
-  if (sws <= 1e-300) return;
-  Vec r = lagrangian_step_;
-  double sr = sy;
-  if (sy < 0.2 * sws) {
-    const double theta = 0.8 * sws / (sws - sy);
-    r = theta * lagrangian_step_ + (1.0 - theta) * ws;
-    sr = step_x.dot(r);
+  const double sigma = std::clamp(sy / ss, 1e-8, 1e8);
+  w_ = Mat::Identity(n_, n_) * sigma;
+  for (size_t i = 0; i < memory_s_.size(); ++i) {
+    const Vec& si = memory_s_[i];
+    const Vec ws = w_ * si;
+    const double sws = si.dot(ws);
+    if (sws <= 1e-300) continue;
+    Vec r = memory_y_[i];
+    double sr = si.dot(r);
+    if (sr < 0.2 * sws) {
+      const double theta = 0.8 * sws / (sws - sr);
+      r = theta * memory_y_[i] + (1.0 - theta) * ws;
+      sr = si.dot(r);
+    }
+    w_.noalias() += r * r.transpose() / sr;
+    w_.noalias() -= ws * ws.transpose() / sws;
   }
-  w_.noalias() += r * r.transpose() / sr;
-  w_.noalias() -= ws * ws.transpose() / sws;
 }
 
 std::vector<std::string> DenseInteriorPoint::check_derivatives() {
@@ -402,8 +429,20 @@ void DenseInteriorPoint::log(int iteration, double mu, double error, double alph
   if (o_.print_level <= 0) return;
   std::cerr << "dense " << iteration << ": f " << number(f_) << " err " << number(error)
             << " viol " << number(r_p_.size() ? r_p_.cwiseMin(0.0).cwiseAbs().maxCoeff() : 0.0)
-            << " mu " << number(mu) << " nu " << number(penalty_) << " alpha " << number(alpha)
-            << "\n";
+            << " mu " << number(mu) << " nu " << number(penalty_) << " alpha " << number(alpha);
+  if (o_.print_level >= 2) {
+    // The parts of the error, and where x is against its bounds.
+    double comp = 0.0;
+    for (int j = 0; j < mi_; ++j) comp = std::max(comp, std::abs(s_[j] * z_[j] - mu));
+    double bound_gap = std::numeric_limits<double>::infinity();
+    for (int k : lower_) bound_gap = std::min(bound_gap, dist_l_[k]);
+    for (int k : upper_) bound_gap = std::min(bound_gap, dist_u_[k]);
+    std::cerr << " |r_d| " << number(r_d_.lpNorm<Eigen::Infinity>()) << " comp " << number(comp)
+              << " |z| " << number(z_.size() ? z_.maxCoeff() : 0.0) << " |v| "
+              << number(std::max(vl_.size() ? vl_.maxCoeff() : 0.0, vu_.size() ? vu_.maxCoeff() : 0.0))
+              << " bound gap " << number(bound_gap) << " |W| " << number(w_.norm());
+  }
+  std::cerr << "\n";
 }
 
 SolveResult DenseInteriorPoint::run() {
@@ -456,10 +495,12 @@ SolveResult DenseInteriorPoint::run() {
   if (o_.derivative_test) result.derivative_errors = check_derivatives();
   build_rows(g_, c_, c_eq_);
 
-  double mu = o_.mu_init;
+  double mu = o_.dense_mu_init > 0.0 ? o_.dense_mu_init : o_.mu_init;
   s_.resize(mi_);
   for (int j = 0; j < mi_; ++j) s_[j] = std::max(c_[j], push * std::max(1.0, std::abs(c_[j])));
-  z_ = Vec::Ones(mi_);
+  z_.resize(mi_);
+  // Centred where the slack is large: far rows start with little weight in ∇L.
+  for (int j = 0; j < mi_; ++j) z_[j] = std::min(1.0, mu / s_[j]);
   y_ = Vec::Zero(me_);
   vl_ = Vec::Zero(n_);
   vu_ = Vec::Zero(n_);
@@ -487,7 +528,10 @@ SolveResult DenseInteriorPoint::run() {
         detail::max_bound_violation(x_, d_.x_lower, d_.x_upper, g_, d_.g_lower, d_.g_upper);
     log(iter, mu, error, alpha);
     result.iterations = iter;
-    if (error <= o_.tolerance && violation <= o_.constraint_tolerance)
+    // Solved once μ is at its floor too: the answer of a larger μ sits ~μ/z inside its active
+    // bounds, which the error counts as just μ (a warm start from μ₀ = tol stopped there).
+    if (error <= o_.tolerance && violation <= o_.constraint_tolerance &&
+        (mu <= mu_min || error <= 0.1 * o_.tolerance))
       return finish(SolveStatus::kSolved, "solved");
     acceptable = error <= o_.acceptable_tolerance && violation <= kAcceptableViolation ? acceptable + 1 : 0;
     if (acceptable >= kAcceptableIterations)
@@ -499,18 +543,18 @@ SolveResult DenseInteriorPoint::run() {
     while (mu > mu_min && optimality_error(mu) <= kKappaEps * mu)
       mu = std::max(mu_min, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
 
-    if (!compute_step(mu)) return finish(SolveStatus::kNumericalError, "the Newton matrix could not be factored");
+    if (!factor_step_matrix() || !solve_step(mu, r_p_, c_eq_))
+      return finish(SolveStatus::kNumericalError, "the Newton matrix could not be factored");
     const double tau = std::max(0.99, 1.0 - mu);
-    double alpha_p = fraction_to_boundary(s_, ds_, tau);
-    double alpha_d = fraction_to_boundary(z_, dz_, tau);
-    for (int k : lower_) {
-      if (dx_[k] < 0.0) alpha_p = std::min(alpha_p, -tau * dist_l_[k] / dx_[k]);
-      if (dvl_[k] < 0.0) alpha_d = std::min(alpha_d, -tau * vl_[k] / dvl_[k]);
-    }
-    for (int k : upper_) {
-      if (dx_[k] > 0.0) alpha_p = std::min(alpha_p, tau * dist_u_[k] / dx_[k]);
-      if (dvu_[k] < 0.0) alpha_d = std::min(alpha_d, -tau * vu_[k] / dvu_[k]);
-    }
+    const double alpha_p = primal_step_length(tau);
+    const auto dual_step_length = [&] {
+      double a = fraction_to_boundary(z_, dz_, tau);
+      for (int k : lower_)
+        if (dvl_[k] < 0.0) a = std::min(a, -tau * vl_[k] / dvl_[k]);
+      for (int k : upper_)
+        if (dvu_[k] < 0.0) a = std::min(a, -tau * vu_[k] / dvu_[k]);
+      return a;
+    };
 
     // Merit slope along the step; raise the penalty until the step is a descent direction.
     double slope_barrier = grad_.dot(dx_);
@@ -531,22 +575,53 @@ SolveResult DenseInteriorPoint::run() {
     double f_trial = 0.0;
     bool accepted = false;
     alpha = alpha_p;
-    for (int bt = 0; bt < kMaxBacktracks; ++bt, alpha *= 0.5) {
-      xt_ = x_ + alpha * dx_;
-      st_ = s_ + alpha * ds_;
-      if (!evaluate_values(xt_, f_trial, gt_)) continue;
+    // Armijo on the merit at x + a·dx; `reference` is the step length the decrease is asked of.
+    const auto try_point = [&](double a, double reference) {
+      xt_ = x_ + a * dx_;
+      st_ = s_ + a * ds_;
+      if (!evaluate_values(xt_, f_trial, gt_)) return false;
       build_rows(gt_, ct_, c_eq_t_);
-      if (merit(f_trial, ct_, c_eq_t_, xt_, st_, mu) <= phi0 + kArmijo * alpha * slope) {
-        accepted = true;
-        break;
+      return merit(f_trial, ct_, c_eq_t_, xt_, st_, mu) <= phi0 + kArmijo * reference * slope;
+    };
+    accepted = try_point(alpha, alpha);
+    // Second-order corrections (as IPOPT's): where the full step leaves the curved constraints
+    // (the Maratos effect), correct it for their value there with the same matrix.
+    if (!accepted && std::isfinite(f_trial)) {
+      double theta_trial = (ct_ - st_).lpNorm<1>() + (c_eq_t_).lpNorm<1>();
+      if (theta_trial >= theta) {
+        r_p_soc_ = r_p_;
+        c_eq_soc_ = c_eq_;
+        double alpha_soc = alpha_p;
+        for (int k = 0; k < kMaxCorrections && !accepted; ++k) {
+          r_p_soc_ = alpha_soc * r_p_soc_ + (ct_ - st_);
+          c_eq_soc_ = alpha_soc * c_eq_soc_ + c_eq_t_;
+          if (!solve_step(mu, r_p_soc_, c_eq_soc_)) break;
+          alpha_soc = primal_step_length(tau);
+          accepted = try_point(alpha_soc, alpha_p);
+          if (accepted) {
+            alpha = alpha_soc;
+            break;
+          }
+          const double theta_soc = (ct_ - st_).lpNorm<1>() + (c_eq_t_).lpNorm<1>();
+          if (!std::isfinite(theta_soc) || theta_soc > kKappaSoc * theta_trial) break;
+          theta_trial = theta_soc;
+        }
+        if (!accepted && !solve_step(mu, r_p_, c_eq_))  // back to the plain step
+          return finish(SolveStatus::kNumericalError, "the Newton step is not finite");
       }
     }
+    for (int bt = 1; bt < kMaxBacktracks && !accepted; ++bt) {
+      alpha *= 0.5;
+      accepted = try_point(alpha, alpha);
+    }
+    const double alpha_d = dual_step_length();
     if (!accepted) {
       p_.new_point(x_);  // back where the iterate is
       // A stale quasi-Newton matrix is the usual cause: restart it once before giving up.
       if (!exact_ && !restarted) {
         w_ = Mat::Identity(n_, n_);
-        hessian_scaled_ = false;
+        memory_s_.clear();
+        memory_y_.clear();
         restarted = true;
         evaluate_derivatives();
         continue;

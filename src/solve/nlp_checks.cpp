@@ -108,6 +108,9 @@ void validate_options(const SolverOptions& o, const NlpProblem& problem, const c
     fail("max_wall_time = " + std::to_string(o.max_wall_time) + " s should be > 0");
   if (!positive(o.mu_init) || !std::isfinite(o.mu_init))
     fail("mu_init = " + std::to_string(o.mu_init) + " should be finite and > 0");
+  if (!(o.dense_mu_init >= 0.0) || !std::isfinite(o.dense_mu_init))
+    fail("dense_mu_init = " + std::to_string(o.dense_mu_init) +
+         " should be finite and >= 0 (0: mu_init)");
   if (o.print_level < 0 || o.print_level > 12)
     fail("print_level = " + std::to_string(o.print_level) + " should be in [0, 12]");
   if (!positive(o.derivative_test_tolerance))

@@ -8,3 +8,9 @@ hump_add_test(NAME plan_planner_test LABEL unit SOURCES planner_test.cpp)
 hump_add_test(NAME plan_planner_property_test LABEL property SOURCES planner_property_test.cpp)
 hump_add_test(NAME plan_backend_agreement_test LABEL property SOURCES backend_agreement_test.cpp)
 hump_add_test(NAME plan_phase_check_test LABEL unit SOURCES phase_check_test.cpp)
+# The toy vehicle move's bounce NLPs on the dense backend against IPOPT; the NLPs are rebuilt
+# from a plan with bench/nlp_support (public API only).
+hump_add_test(NAME plan_dense_bounce_test LABEL unit
+              SOURCES dense_bounce_test.cpp ${PROJECT_SOURCE_DIR}/bench/nlp_support.cpp)
+target_include_directories(plan_dense_bounce_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
+hump_add_test(NAME plan_bounce_agreement_test LABEL property SOURCES bounce_agreement_test.cpp)

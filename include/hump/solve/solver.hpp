@@ -37,6 +37,10 @@ struct SolverOptions {
   double max_wall_time = 10.0;  ///< s; past it the solve stops with kMaxTime
   HessianMode hessian = HessianMode::kLimitedMemory;
   double mu_init = 0.1;          ///< initial barrier parameter (monotone strategy)
+  /// > 0: the dense backend's initial barrier parameter instead of mu_init; IPOPT, and the
+  /// IPOPT fallback of a failed dense solve, keep mu_init (a solve that starts near its
+  /// answer can start the dense solver low without changing the reference's behaviour).
+  double dense_mu_init = 0.0;
   bool warm_start = false;       ///< start from the given multipliers as well as x
   int print_level = 0;           ///< IPOPT print_level: 0 silent … 12
   bool derivative_test = false;  ///< run IPOPT's first-order derivative checker
