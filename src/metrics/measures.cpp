@@ -120,8 +120,17 @@ double sparc_of_speed(const Eigen::VectorXd& speed, double sample_rate_hz,
   const Eigen::Index nfft = Eigen::Index{1} << (bits + options.pad_level);
   std::vector<double> padded(static_cast<std::size_t>(nfft), 0.0);
   for (Eigen::Index i = 0; i < speed.size(); ++i) padded[static_cast<std::size_t>(i)] = speed(i);
+  // The spectrum of a real profile is conjugate-symmetric: its first nfft/2 + 1 bins hold
+  // every magnitude (the peak too), and they cover the cut-off unless it lies above the
+  // Nyquist frequency. One FFT object per thread keeps its plans (the twiddle factors of a
+  // 2^17-point transform cost as much as the transform itself).
+  thread_local Eigen::FFT<double> fft;
+  const bool half = options.cutoff_hz < 0.5 * sample_rate_hz;
+  if (half)
+    fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  else
+    fft.ClearFlag(Eigen::FFT<double>::HalfSpectrum);
   std::vector<std::complex<double>> spectrum;
-  Eigen::FFT<double> fft;
   fft.fwd(spectrum, padded);
 
   double peak = 0.0;
@@ -131,7 +140,8 @@ double sparc_of_speed(const Eigen::VectorXd& speed, double sample_rate_hz,
   // Bins 0..last_bin lie at or below the fixed cut-off.
   const double df = sample_rate_hz / static_cast<double>(nfft);
   const auto last_bin = std::min<Eigen::Index>(
-      nfft - 1, static_cast<Eigen::Index>(std::floor(options.cutoff_hz / df)));
+      static_cast<Eigen::Index>(spectrum.size()) - 1,
+      static_cast<Eigen::Index>(std::floor(options.cutoff_hz / df)));
   Eigen::VectorXd magnitude(last_bin + 1);
   for (Eigen::Index k = 0; k <= last_bin; ++k)
     magnitude(k) = std::abs(spectrum[static_cast<std::size_t>(k)]) / peak;

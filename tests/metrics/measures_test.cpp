@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <numbers>
 #include <ostream>
+#include <random>
+#include <vector>
 
 #include "synthetic_paths.hpp"
 
@@ -300,6 +303,66 @@ INSTANTIATE_TEST_SUITE_P(HumanLikeness, SyntheticTable, testing::ValuesIn(kTable
                          [](const testing::TestParamInfo<TableRow>& row) {
                            return "H" + std::to_string(std::lround(row.param.height * 100)) + "cm";
                          });
+
+}  // namespace
+}  // namespace hump
+
+namespace hump {
+namespace {
+
+// SPARC from its definition with a direct O(n²) DFT (no FFT library), for short profiles.
+double sparc_by_direct_dft(const Eigen::VectorXd& speed, double rate, const SparcOptions& o) {
+  int bits = 0;
+  while ((Eigen::Index{1} << bits) < speed.size()) ++bits;
+  const Eigen::Index n = Eigen::Index{1} << (bits + o.pad_level);
+  std::vector<double> mag(static_cast<std::size_t>(n));
+  double peak = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    std::complex<double> x = 0.0;
+    for (Eigen::Index i = 0; i < speed.size(); ++i)
+      x += speed(i) * std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(k * i) /
+                                          static_cast<double>(n));
+    mag[static_cast<std::size_t>(k)] = std::abs(x);
+    peak = std::max(peak, std::abs(x));
+  }
+  const auto last_bin = std::min<Eigen::Index>(
+      n - 1, static_cast<Eigen::Index>(std::floor(o.cutoff_hz / (rate / static_cast<double>(n)))));
+  Eigen::Index first = -1, last = -1;
+  for (Eigen::Index k = 0; k <= last_bin; ++k)
+    if (mag[static_cast<std::size_t>(k)] / peak >= o.amplitude_threshold) {
+      if (first < 0) first = k;
+      last = k;
+    }
+  if (first < 0 || last == first) return 0.0;
+  double arc = 0.0;
+  for (Eigen::Index k = first + 1; k <= last; ++k) {
+    const auto at = static_cast<std::size_t>(k);
+    const double dm = (mag[at] - mag[at - 1]) / peak;
+    arc += std::hypot(1.0 / static_cast<double>(last - first), dm);
+  }
+  return -arc;
+}
+
+// The FFT path (half spectrum below Nyquist, full above; one plan reused per thread) against
+// the definition: seeded random non-negative profiles, rates and cut-offs on both sides of
+// Nyquist, called in an order that reuses and changes the FFT length.
+TEST(Sparc, MatchesTheDefinitionByDirectDft) {
+  std::mt19937 rng(20261214);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int c = 0; c < 60; ++c) {
+    const int samples = 8 + static_cast<int>(56 * u(rng));
+    Eigen::VectorXd speed(samples);
+    for (int i = 0; i < samples; ++i)
+      speed(i) = std::sin(std::numbers::pi * i / (samples - 1)) * (1.0 + 0.3 * u(rng));
+    SparcOptions o;
+    o.pad_level = c % 3;
+    o.amplitude_threshold = 0.02 + 0.1 * u(rng);
+    const double rate = 20.0 + 200.0 * u(rng);
+    o.cutoff_hz = (c % 4 == 0 ? 0.99 : 0.05 + 0.4 * u(rng)) * rate;  // above Nyquist every 4th
+    EXPECT_NEAR(sparc_of_speed(speed, rate, o), sparc_by_direct_dft(speed, rate, o), 1e-9)
+        << "case " << c;
+  }
+}
 
 }  // namespace
 }  // namespace hump
