@@ -116,7 +116,11 @@ class DenseInteriorPoint {
   Eigen::LLT<Mat> llt_;
   Eigen::PartialPivLU<Mat> lu_;
   double penalty_ = 1.0;
+  // The quasi-Newton pairs, a ring of kMemory preallocated vectors (no allocation per
+  // iteration): memory_count_ of them, the newest just before memory_next_.
   std::vector<Vec> memory_s_, memory_y_;
+  int memory_count_ = 0, memory_next_ = 0;
+  Vec bfgs_ws_, bfgs_r_;
   bool exact_ = false;
 };
 
@@ -189,6 +193,10 @@ void DenseInteriorPoint::setup() {
   for (Vec* v : {&r_d_, &rhs_, &dx_, &dvl_, &dvu_, &xt_, &grad_old_, &lagrangian_step_,
                  &dist_l_, &dist_u_})
     v->resize(n_);
+  bfgs_ws_.resize(n_);
+  bfgs_r_.resize(n_);
+  memory_s_.assign(kMemory, Vec::Zero(n_));
+  memory_y_.assign(kMemory, Vec::Zero(n_));
   for (Vec* v : {&r_p_, &ds_, &dz_, &sigma_, &st_, &sigma_rp_, &r_p_soc_}) v->resize(mi_);
   c_eq_soc_.resize(me_);
   dy_.resize(me_);
@@ -365,24 +373,25 @@ void DenseInteriorPoint::update_hessian(const Vec& step_x) {
   const double ss = step_x.squaredNorm();
   if (ss <= 1e-300 || !std::isfinite(sy)) return;
   if (sy <= 1e-10 * std::sqrt(ss) * lagrangian_step_.norm()) return;  // no curvature: skip
-  memory_s_.push_back(step_x);
-  memory_y_.push_back(lagrangian_step_);
-  if (static_cast<int>(memory_s_.size()) > kMemory) {
-    memory_s_.erase(memory_s_.begin());
-    memory_y_.erase(memory_y_.begin());
-  }
+  memory_s_[static_cast<size_t>(memory_next_)] = step_x;
+  memory_y_[static_cast<size_t>(memory_next_)] = lagrangian_step_;
+  memory_next_ = (memory_next_ + 1) % kMemory;
+  memory_count_ = std::min(memory_count_ + 1, kMemory);
   const double sigma = std::clamp(sy / ss, 1e-8, 1e8);
   w_ = Mat::Identity(n_, n_) * sigma;
-  for (size_t i = 0; i < memory_s_.size(); ++i) {
-    const Vec& si = memory_s_[i];
-    const Vec ws = w_ * si;
+  Vec& ws = bfgs_ws_;
+  Vec& r = bfgs_r_;
+  for (int i = 0; i < memory_count_; ++i) {  // oldest first
+    const auto at = static_cast<size_t>((memory_next_ - memory_count_ + i + kMemory) % kMemory);
+    const Vec& si = memory_s_[at];
+    ws.noalias() = w_ * si;
     const double sws = si.dot(ws);
     if (sws <= 1e-300) continue;
-    Vec r = memory_y_[i];
+    r = memory_y_[at];
     double sr = si.dot(r);
     if (sr < 0.2 * sws) {
       const double theta = 0.8 * sws / (sws - sr);
-      r = theta * memory_y_[i] + (1.0 - theta) * ws;
+      r = theta * memory_y_[at] + (1.0 - theta) * ws;
       sr = si.dot(r);
     }
     w_.noalias() += r * r.transpose() / sr;
@@ -620,8 +629,7 @@ SolveResult DenseInteriorPoint::run() {
       // A stale quasi-Newton matrix is the usual cause: restart it once before giving up.
       if (!exact_ && !restarted) {
         w_ = Mat::Identity(n_, n_);
-        memory_s_.clear();
-        memory_y_.clear();
+        memory_count_ = 0;
         restarted = true;
         evaluate_derivatives();
         continue;
