@@ -97,12 +97,16 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     return worst;
   };
   std::vector<JointSample> pieces(kSplit + 1);
+  int pieces_of = -1;  // the interval `pieces` splits (sampled once, for every joint near a limit)
   const auto refined = [&](int i, Eigen::Index j, double sign) {  // interval i, split
-    pieces.front() = at[static_cast<size_t>(i)];
-    pieces.back() = at[static_cast<size_t>(i) + 1];
-    for (int k = 1; k < kSplit; ++k) {
-      const double t = std::min(T, (i + static_cast<double>(k) / kSplit) * h);
-      phase.evaluate(t, pieces[static_cast<size_t>(k)]);
+    if (pieces_of != i) {
+      pieces.front() = at[static_cast<size_t>(i)];
+      pieces.back() = at[static_cast<size_t>(i) + 1];
+      for (int k = 1; k < kSplit; ++k) {
+        const double t = std::min(T, (i + static_cast<double>(k) / kSplit) * h);
+        phase.evaluate(t, pieces[static_cast<size_t>(k)]);
+      }
+      pieces_of = i;
     }
     double worst = -sign * 1e300;
     for (size_t k = 0; k < kSplit; ++k) {
