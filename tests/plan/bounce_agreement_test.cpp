@@ -72,9 +72,6 @@ Agreement run_cases() {
   fallback.ipopt_fallback = true;
   Agreement n;
   n.cases = cases;
-  int &posed = n.posed, &ok_ipopt = n.ok_ipopt, &ok_dense = n.ok_dense;
-  int &ok_fallback = n.ok_fallback, &both = n.both, &worse = n.worse;
-  int &both_fallback = n.both_fallback, &worse_fallback = n.worse_fallback;
   for (int i = 0; i < cases; ++i) {
     const Eigen::VectorXd q0 = posture_in_front(problem, kin, d, rng);
     const Eigen::VectorXd q1 = posture_in_front(problem, kin, d, rng);
@@ -100,23 +97,23 @@ Agreement run_cases() {
     const BounceResult a = solve_bounce_posture(kin, cs, direct, spec, ipopt);
     if (a.status == BounceStatus::kDirectOutOfLimits || a.status == BounceStatus::kLimitsInfeasible)
       continue;
-    ++posed;
+    ++n.posed;
     const BounceResult b = solve_bounce_posture(kin, cs, direct, spec, dense);
     const BounceResult c = solve_bounce_posture(kin, cs, direct, spec, fallback);
-    ok_ipopt += ok(a);
-    ok_dense += ok(b);
-    ok_fallback += ok(c);
+    n.ok_ipopt += ok(a);
+    n.ok_dense += ok(b);
+    n.ok_fallback += ok(c);
     for (const BounceResult* r : {&a, &b, &c})
       if (ok(*r)) {
         EXPECT_GE(r->min_clearance, -1e-9) << "case " << i;
       }
     if (ok(a) && ok(b)) {
-      ++both;
-      worse += !no_worse(b.record.objective, a.record.objective);
+      ++n.both;
+      n.worse += !no_worse(b.record.objective, a.record.objective);
     }
     if (ok(a) && ok(c)) {
-      ++both_fallback;
-      worse_fallback += !no_worse(c.record.objective, a.record.objective);
+      ++n.both_fallback;
+      n.worse_fallback += !no_worse(c.record.objective, a.record.objective);
     }
     // A failure is explained.
     for (const BounceResult* r : {&a, &b, &c})
@@ -124,10 +121,10 @@ Agreement run_cases() {
         EXPECT_FALSE(r->message.empty()) << "case " << i;
       }
   }
-  std::cout << "bounce postures: " << posed << " posed of " << cases << "; solved by ipopt "
-            << ok_ipopt << ", dense alone " << ok_dense << ", dense with fallback " << ok_fallback
-            << "; both solved " << both << " (dense worse " << worse << "), with fallback "
-            << both_fallback << " (worse " << worse_fallback << ")\n";
+  std::cout << "bounce postures: " << n.posed << " posed of " << cases << "; solved by ipopt "
+            << n.ok_ipopt << ", dense alone " << n.ok_dense << ", dense with fallback "
+            << n.ok_fallback << "; both solved " << n.both << " (dense worse " << n.worse
+            << "), with fallback " << n.both_fallback << " (worse " << n.worse_fallback << ")\n";
   return n;
 }
 
