@@ -59,8 +59,9 @@ Command add_plan_command(CLI::App& root) {
                   "Also write a report (index.html, SVG figures, result.json, and viewer/: the 3D "
                   "viewer, linked from each movement) into this folder");
   sub->add_option("--solver", args->solver,
-                  "NLP solvers: default (target postures dense, bounce postures IPOPT), ipopt "
-                  "(all IPOPT: the paper's reference), dense (all dense, IPOPT fallback)")
+                  "NLP solvers: default (the scenario's settings: unless it says otherwise, dense "
+                  "with the IPOPT fallback), ipopt (all IPOPT: the paper's reference), dense (all "
+                  "dense, IPOPT fallback)")
       ->check(CLI::IsMember({"default", "ipopt", "dense"}));
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return {sub, [args] { return run_plan(*args); }};

@@ -21,8 +21,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kActiveSlack = 1e-12;
 // Tolerance of the "direct movement within the true limits" check (rad).
 constexpr double kLimitSlack = 1e-9;
-// Initial barrier parameter of dense-backend solves (see solve_bounce_posture).
-constexpr double kDenseMuInit = 1e-4;
+// The dense backend's starts of a bounce solve (μ₀, ν₀): the bounce NLP is nonconvex (an
+// obstacle can be passed on either side) and each start lands in a worse local optimum than
+// IPOPT's in 5–10 % of random moves, rarely both (tests/plan/bounce_agreement_test.cpp,
+// docs/performance.md). The best re-checked answer wins.
+constexpr DenseStart kDenseStarts[] = {{0.1, 1.0}, kDenseSecondStart};
 
 // A joint frame of a kinematic chain: the frame, its joint and the coupling of its angle.
 struct ChainLink {
@@ -620,6 +623,77 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
   return false;
 }
 
+// The working set of screened clearance rows and the point the next solve starts from.
+struct WorkingSet {
+  std::vector<int> rows;
+  std::vector<bool> in_set;
+  Eigen::VectorXd y;
+
+  void add_within(const Eigen::VectorXd& g, double band) {
+    for (Eigen::Index r = 0; r < g.size(); ++r)
+      if (!in_set[static_cast<size_t>(r)] && g[r] <= band) {
+        in_set[static_cast<size_t>(r)] = true;
+        rows.push_back(static_cast<int>(r));
+      }
+  }
+};
+
+// Solves over a growing working set (a copy: every start begins from the same one) until no
+// screened pair outside it is short at the answer. Every solve starts near its answer: the
+// least-cost point's working set from the start posture, then the previous round's answer.
+// Fills out's solver record; kOk leaves the answer in out.y.
+BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& solver,
+                          const BounceSpec& spec, double required, double band,
+                          WorkingSet working, BounceResult& out) {
+  out.solver_status = SolveStatus::kSolved;  // until the solver says otherwise
+  bool settled = false;
+  for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
+    problem.set_working_set(working.rows);
+    problem.set_start(working.y);
+    const SolveResult r = solve(problem, solver);
+    ++out.solves;
+    out.solver_status = r.status;
+    out.record.iterations += r.iterations;
+    out.record.solve_ms += r.solve_ms;
+    out.record.max_violation = r.max_violation;
+    out.record.backend = r.backend;
+    out.record.fallbacks += r.fallback ? 1 : 0;
+    out.derivative_errors.insert(out.derivative_errors.end(), r.derivative_errors.begin(),
+                                 r.derivative_errors.end());
+    out.record.constraints = problem.num_constraints();
+    out.constraints_working = problem.num_constraints();
+    if (!succeeded(r.status)) {
+      out.record.status = r.status;
+      const std::string solver_name(to_string(r.backend));
+      if (r.status == SolveStatus::kInfeasible) {
+        out.message = "no collision-free bounce posture: " + solver_name +
+                      " found the problem locally infeasible (" + r.message + ")";
+        return BounceStatus::kInfeasible;
+      }
+      out.message = solver_name + " status " + std::string(to_string(r.status)) + " (" +
+                    r.message + ")";
+      return BounceStatus::kSolverFailed;
+    }
+    // A solver may relax bounds by ~1e-8: clamp so that the folded limits hold exactly.
+    working.y = r.x.cwiseMax(problem.lower()).cwiseMin(problem.upper());
+    const Eigen::VectorXd g = problem.screened_clearances(working.y);
+    settled = true;
+    for (Eigen::Index k = 0; k < g.size(); ++k)
+      if (!working.in_set[static_cast<size_t>(k)] && g[k] < required) settled = false;
+    if (!settled) working.add_within(g, band);
+  }
+  out.record.status = out.solver_status;
+  out.record.constraints = static_cast<int>(working.rows.size());
+  out.constraints_working = static_cast<int>(working.rows.size());
+  if (!settled) {
+    out.message = "the working set of clearance constraints did not settle in " +
+                  std::to_string(spec.max_working_rounds) + " solver runs";
+    return BounceStatus::kSolverFailed;
+  }
+  out.y = working.y;
+  return BounceStatus::kOk;
+}
+
 }  // namespace
 
 BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& clearances,
@@ -657,88 +731,93 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
       return finish(out, BounceStatus::kInfeasible);
   }
 
-  // The least-cost point, if it clears every screened pair, is the optimum: no IPOPT. Else
+  // The least-cost point, if it clears every screened pair, is the optimum: no solver. Else
   // the working set starts with the screened pairs within the band there and at the start,
   // and grows by the pairs within the band wherever a solve leaves some pair short.
-  Eigen::VectorXd y = problem.least_cost();
-  Eigen::VectorXd g = problem.screened_clearances(y);
-  std::vector<bool> in_set(static_cast<size_t>(g.size()), false);
-  std::vector<int> working;
-  const auto add_within = [&](double band) {
-    for (Eigen::Index r = 0; r < g.size(); ++r)
-      if (!in_set[static_cast<size_t>(r)] && g[r] <= band) {
-        in_set[static_cast<size_t>(r)] = true;
-        working.push_back(static_cast<int>(r));
-      }
-  };
+  WorkingSet working;
+  working.y = problem.least_cost();
+  const Eigen::VectorXd g = problem.screened_clearances(working.y);
+  working.in_set.assign(static_cast<size_t>(g.size()), false);
   const double band = current.constraint_floor + spec.working_band;
-  bool settled = g.size() == 0 || g.minCoeff() >= required;
-  if (!settled) {
-    add_within(band);
-    y = problem.start();
-    g = problem.screened_clearances(y);
-    add_within(band);
+  if (g.size() == 0 || g.minCoeff() >= required) {
+    out.solver_status = SolveStatus::kSolved;
+    out.record.status = SolveStatus::kSolved;
+    out.y = working.y;
+    out.theta_b = problem.bounce_posture(working.y);
+    problem.new_point(working.y);
+    out.record.objective = problem.objective();
+    if (!recheck(problem, kin, clearances, out.theta_b, required, out))
+      return finish(out, BounceStatus::kRecheckFailed);
+    return finish(out, BounceStatus::kOk);
   }
-  out.solver_status = SolveStatus::kSolved;  // until IPOPT says otherwise
-  // Every solve starts near its answer (the least-cost point, the previous round's or the
-  // previous repair's answer). The dense backend has no restoration phase: with μ₀ = 0.1 its
-  // central path among hundreds of near-active rows left for postures of cost 3–7 rad² and did
-  // not come back (the toy vehicle's move: working-set rounds ended "infeasible"); a small μ₀
-  // keeps it near the start. (A first solve far from feasible fails with either μ₀: T2O4TY's
-  // place, where the IPOPT fallback takes over — with IPOPT's own μ₀: from 1e-4 it landed in
-  // worse local optima, tests/plan/bounce_agreement_test.cpp.)
-  SolverOptions solver = options;
-  if (solver.dense_mu_init <= 0.0) solver.dense_mu_init = std::min(solver.mu_init, kDenseMuInit);
-  for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
-    problem.set_working_set(working);
-    problem.set_start(y);
-    const SolveResult r = solve(problem, solver);
-    ++out.solves;
-    out.solver_status = r.status;
-    out.record.iterations += r.iterations;
-    out.record.solve_ms += r.solve_ms;
-    out.record.max_violation = r.max_violation;
-    out.record.backend = r.backend;
-    out.record.fallbacks += r.fallback ? 1 : 0;
-    out.derivative_errors.insert(out.derivative_errors.end(), r.derivative_errors.begin(),
-                                 r.derivative_errors.end());
-    if (!succeeded(r.status)) {
-      out.record.status = r.status;
-      out.record.constraints = problem.num_constraints();
-      out.constraints_working = problem.num_constraints();
-      if (r.status == SolveStatus::kInfeasible) {
-        out.message =
-            "no collision-free bounce posture: IPOPT found the problem locally "
-            "infeasible (" +
-            r.message + ")";
-        return finish(out, BounceStatus::kInfeasible);
-      }
-      out.message = "solver status " + std::string(to_string(r.status)) + " (" + r.message + ")";
-      return finish(out, BounceStatus::kSolverFailed);
+  working.add_within(g, band);
+  working.y = problem.start();
+  working.add_within(problem.screened_clearances(working.y), band);
+
+  // IPOPT: one run of working-set rounds. Dense: one per start (IPOPT only if none succeeds),
+  // unless the caller fixed the dense start itself.
+  std::vector<SolverOptions> starts;
+  if (options.backend == SolverBackend::kDense && options.dense_mu_init <= 0.0 &&
+      options.dense_elastic_init <= 0.0) {
+    for (const DenseStart& d : kDenseStarts) {
+      SolverOptions o = options;
+      o.dense_mu_init = d.mu_init;
+      o.dense_elastic_init = d.elastic_init;
+      o.ipopt_fallback = false;
+      starts.push_back(o);
     }
-    // IPOPT may relax bounds by ~1e-8: clamp so that the folded limits hold exactly.
-    y = r.x.cwiseMax(problem.lower()).cwiseMin(problem.upper());
-    g = problem.screened_clearances(y);
-    settled = true;
-    for (Eigen::Index k = 0; k < g.size(); ++k)
-      if (!in_set[static_cast<size_t>(k)] && g[k] < required) settled = false;
-    if (!settled) add_within(band);
+  } else {
+    starts.push_back(options);
   }
-  out.record.status = out.solver_status;
-  out.record.constraints = static_cast<int>(working.size());
-  out.constraints_working = static_cast<int>(working.size());
-  if (!settled) {
-    out.message = "the working set of clearance constraints did not settle in " +
-                  std::to_string(spec.max_working_rounds) + " IPOPT runs";
-    return finish(out, BounceStatus::kSolverFailed);
+  BounceResult best;
+  bool found = false, any = false;
+  NlpRecord totals;
+  int solves = 0;
+  std::vector<std::string> derivative_errors;
+  const auto attempt = [&](const SolverOptions& solver) {
+    BounceResult r = out;
+    const BounceStatus status = solve_rounds(problem, solver, spec, required, band, working, r);
+    solves += r.solves;
+    totals.iterations += r.record.iterations;
+    totals.solve_ms += r.record.solve_ms;
+    totals.fallbacks += r.record.fallbacks;
+    derivative_errors.insert(derivative_errors.end(), r.derivative_errors.begin(),
+                             r.derivative_errors.end());
+    if (status == BounceStatus::kOk) {
+      r.theta_b = problem.bounce_posture(r.y);
+      problem.new_point(r.y);
+      r.record.objective = problem.objective();
+      r.status = recheck(problem, kin, clearances, r.theta_b, required, r)
+                     ? BounceStatus::kOk
+                     : BounceStatus::kRecheckFailed;
+    } else {
+      r.status = status;
+    }
+    const bool better = r.status == BounceStatus::kOk &&
+                        (!found || r.record.objective < best.record.objective);
+    if (better || !any) best = std::move(r);
+    found = found || better;
+    any = true;
+  };
+  for (const SolverOptions& solver : starts) attempt(solver);
+  if (!found && starts.size() > 1 && options.ipopt_fallback) {
+    SolverOptions ipopt = options;
+    ipopt.backend = SolverBackend::kIpopt;
+    attempt(ipopt);
+    ++totals.fallbacks;
   }
-  out.y = y;
-  out.theta_b = problem.bounce_posture(y);
-  problem.new_point(y);
-  out.record.objective = problem.objective();
-  if (!recheck(problem, kin, clearances, out.theta_b, required, out))
-    return finish(out, BounceStatus::kRecheckFailed);
-  return finish(out, BounceStatus::kOk);
+  totals.name = best.record.name;
+  totals.phase = best.record.phase;
+  totals.variables = best.record.variables;
+  totals.status = best.record.status;
+  totals.backend = best.record.backend;
+  totals.max_violation = best.record.max_violation;
+  totals.constraints = best.record.constraints;
+  totals.objective = best.record.objective;
+  best.record = totals;
+  best.solves = solves;
+  best.derivative_errors = std::move(derivative_errors);
+  return finish(best, best.status);
 }
 
 bool direct_movement_collides(const Kinematics& kin, const ClearanceSet& clearances,

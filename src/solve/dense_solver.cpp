@@ -6,11 +6,18 @@
 //                   x_l ≤ x ≤ x_u         kept strictly inside by barrier terms,
 //
 // is solved through its barrier subproblems (monotone μ, as IPOPT's monotone strategy). The
-// Newton system is condensed to n×n, (W + AᵀΣA + D_x)Δx − A_Eᵀ Δy = r, and factored densely,
-// so an iteration costs O(m n²) — nothing like a sparse factorisation of an (n + 2m)-sized
-// system. A backtracking line search on an ℓ1 merit function globalises, with second-order
-// corrections against the Maratos effect; W is a limited-memory damped BFGS matrix (or the
-// problem's exact Hessian, regularised until positive definite).
+// inequality rows are elastic — c(x) + t − s = 0 with s, t ≥ 0 and ν Σ t added to f, an exact
+// ℓ1 penalty — so a start far inside an obstacle is a feasible point of the penalised problem
+// and no restoration phase is needed; ν grows tenfold whenever a barrier problem is solved with
+// a row still violated, and the problem is declared infeasible past kMaxElastic. Given x, the
+// s and t minimising the barrier-penalty of a row have a closed form (reset_rows), so the merit
+// is a smooth function of x alone. The Newton system is condensed to n×n,
+// (W + AᵀΣA + D_x)Δx − A_Eᵀ Δy = r with Σ_j = 1/(s_j/λ_j + t_j/(ν − λ_j)), and factored
+// densely, so an iteration costs O(m n²) — nothing like a sparse factorisation of an
+// (n + 2m)-sized system. A backtracking line search on that merit globalises (equality rows, if
+// any, enter it as an ℓ1 penalty, with second-order corrections against the Maratos effect); W
+// is a limited-memory damped BFGS matrix (or the problem's exact Hessian, regularised until
+// positive definite).
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
@@ -42,19 +49,13 @@ constexpr double kArmijo = 1e-4;
 constexpr double kRho = 0.1;             // penalty: predicted decrease ≥ ρ ν θ
 constexpr int kAcceptableIterations = 15;
 constexpr double kAcceptableViolation = 1e-2;
-constexpr double kMaxPenalty = 1e10;     // beyond it the constraints cannot be met: infeasible
+constexpr double kMaxPenalty = 1e10;     // beyond it the equalities cannot be met: infeasible
+constexpr double kElastic = 1.0;  // first ν of the elastic rows: a soft start, raised when stalled
+constexpr double kMaxElastic = 1e9;      // a row still violated with ν past this: infeasible
 constexpr int kMaxBacktracks = 60;
 constexpr int kMemory = 6;           // quasi-Newton pairs kept (IPOPT's limited_memory_max_history)
-constexpr int kMaxCorrections = 4;  // second-order corrections per iteration (IPOPT: 4)
-constexpr double kKappaSoc = 0.99;  // … while each reduces the violation by this factor
-
-// Largest α ∈ (0, 1] with v + α dv ≥ (1 − τ) v for every entry (v > 0).
-double fraction_to_boundary(const Vec& v, const Vec& dv, double tau) {
-  double alpha = 1.0;
-  for (Eigen::Index i = 0; i < v.size(); ++i)
-    if (dv[i] < 0.0) alpha = std::min(alpha, -tau * v[i] / dv[i]);
-  return alpha;
-}
+constexpr int kMaxCorrections = 4;  // second-order corrections per iteration (IPOPT: 4), while
+                                    // each lowers the merit
 
 std::string number(double v) {
   std::ostringstream out;
@@ -80,10 +81,11 @@ class DenseInteriorPoint {
   double optimality_error(double mu) const;
   void compute_residuals();
   bool factor_step_matrix();
-  bool solve_step(double mu, const Vec& r_p, const Vec& c_eq);
+  bool solve_step(double mu, const Vec& c_rows, const Vec& c_eq);
   double primal_step_length(double tau) const;
-  double merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, const Vec& s,
-               double mu) const;
+  void reset_rows(const Vec& c, double mu, Vec& s, Vec& t) const;
+  void clamp_row_duals(double mu);
+  double merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, double mu);
   void update_hessian(const Vec& step_x);
   std::vector<std::string> check_derivatives();
   void log(int iteration, double mu, double error, double alpha) const;
@@ -101,21 +103,23 @@ class DenseInteriorPoint {
   std::vector<int> lower_, upper_;  // variables with a finite lower / upper bound
   Eigen::Array<bool, Eigen::Dynamic, 1> has_lower_, has_upper_;
 
-  // Iterate and its evaluations.
-  Vec x_, s_, z_, y_, vl_, vu_;
+  // Iterate and its evaluations: slacks s and elastics t of the inequality rows (always their
+  // reset values for c(x)), the rows' multipliers z ∈ (0, ν), the equalities' y.
+  Vec x_, s_, t_, z_, y_, vl_, vu_;
   double f_ = 0.0;
   Vec grad_, g_, jac_values_, c_, c_eq_;
   Mat jac_, a_, a_eq_;
   // Work arrays, sized once.
   Mat w_, k_, k_reg_, sigma_a_, kkt_;
-  Vec sigma_rp_, r_p_soc_, c_eq_soc_;
-  Vec r_d_, r_p_, rhs_, dx_, ds_, dz_, dy_, dvl_, dvu_, sigma_, kkt_rhs_, kkt_sol_;
-  Vec xt_, st_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_;
+  Vec sigma_rp_, c_soc_, c_eq_soc_;
+  Vec r_d_, r_p_, rhs_, dx_, a_dx_, dz_, dy_, dvl_, dvu_, sigma_, kkt_rhs_, kkt_sol_;
+  Vec xt_, st_, tt_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_;
   Mat a_old_, a_eq_old_;
   Vec dist_l_, dist_u_;
   Eigen::LLT<Mat> llt_;
   Eigen::PartialPivLU<Mat> lu_;
-  double penalty_ = 1.0;
+  double penalty_ = 1.0;  // ℓ1 penalty of the equality rows in the merit
+  double nu_ = kElastic;  // ℓ1 penalty of the elastic inequality rows
   // The quasi-Newton pairs, a ring of kMemory preallocated vectors (no allocation per
   // iteration): memory_count_ of them, the newest just before memory_next_.
   std::vector<Vec> memory_s_, memory_y_;
@@ -197,7 +201,7 @@ void DenseInteriorPoint::setup() {
   bfgs_r_.resize(n_);
   memory_s_.assign(kMemory, Vec::Zero(n_));
   memory_y_.assign(kMemory, Vec::Zero(n_));
-  for (Vec* v : {&r_p_, &ds_, &dz_, &sigma_, &st_, &sigma_rp_, &r_p_soc_}) v->resize(mi_);
+  for (Vec* v : {&r_p_, &a_dx_, &dz_, &sigma_, &st_, &tt_, &sigma_rp_, &c_soc_}) v->resize(mi_);
   c_eq_soc_.resize(me_);
   dy_.resize(me_);
   llt_ = Eigen::LLT<Mat>(n_);
@@ -239,7 +243,7 @@ void DenseInteriorPoint::compute_residuals() {
   r_d_.noalias() -= a_eq_.transpose() * y_;
   r_d_ -= vl_;
   r_d_ += vu_;
-  r_p_ = c_ - s_;
+  r_p_ = c_ + t_ - s_;  // zero up to rounding: s and t are reset for c
   for (int k = 0; k < n_; ++k) {
     dist_l_[k] = has_lower_[k] ? x_[k] - xl_[k] : 1.0;
     dist_u_[k] = has_upper_[k] ? xu_[k] - x_[k] : 1.0;
@@ -256,7 +260,8 @@ double DenseInteriorPoint::optimality_error(double mu) const {
   const double count_c = mi_ + nl + nu;
   const double s_c = count_c > 0 ? std::max(kSMax, bound_duals / count_c) / kSMax : 1.0;
   double comp = 0.0;
-  for (int j = 0; j < mi_; ++j) comp = std::max(comp, std::abs(s_[j] * z_[j] - mu));
+  for (int j = 0; j < mi_; ++j)
+    comp = std::max({comp, std::abs(s_[j] * z_[j] - mu), std::abs(t_[j] * (nu_ - z_[j]) - mu)});
   for (int k : lower_) comp = std::max(comp, std::abs(dist_l_[k] * vl_[k] - mu));
   for (int k : upper_) comp = std::max(comp, std::abs(dist_u_[k] * vu_[k] - mu));
   double err = r_d_.lpNorm<Eigen::Infinity>() / s_d;
@@ -267,7 +272,7 @@ double DenseInteriorPoint::optimality_error(double mu) const {
 
 // The condensed Newton matrix of the barrier problem for μ, factored; false if it could not be.
 bool DenseInteriorPoint::factor_step_matrix() {
-  for (int j = 0; j < mi_; ++j) sigma_[j] = z_[j] / s_[j];
+  for (int j = 0; j < mi_; ++j) sigma_[j] = 1.0 / (s_[j] / z_[j] + t_[j] / (nu_ - z_[j]));
   sigma_a_ = sigma_.asDiagonal() * a_;
   k_ = w_;
   k_.noalias() += a_.transpose() * sigma_a_;
@@ -295,13 +300,15 @@ bool DenseInteriorPoint::factor_step_matrix() {
   return false;
 }
 
-// The step for primal residuals r_p = c − s and c_eq (the iterate's, or a second-order
-// correction's) with the factored matrix; false if it is not finite.
-bool DenseInteriorPoint::solve_step(double mu, const Vec& r_p, const Vec& c_eq) {
+// The step with the factored matrix for the row values c_rows and equality residuals c_eq (the
+// iterate's, or a second-order correction's); false if it is not finite. Per elastic row,
+// eliminating Δs and Δt from the linearised row and complementarities leaves
+// A_j Δx + Δz_j / Σ_j = b_j with b_j = −c_j + μ/z_j − μ/(ν − z_j).
+bool DenseInteriorPoint::solve_step(double mu, const Vec& c_rows, const Vec& c_eq) {
   rhs_ = -grad_;
   rhs_.noalias() += a_eq_.transpose() * y_;
-  // −Aᵀ(Σ r_p − μ/s) on the right-hand side.
-  for (int j = 0; j < mi_; ++j) sigma_rp_[j] = mu / s_[j] - sigma_[j] * r_p[j];
+  for (int j = 0; j < mi_; ++j)
+    sigma_rp_[j] = z_[j] + sigma_[j] * (-c_rows[j] + mu / z_[j] - mu / (nu_ - z_[j]));
   rhs_.noalias() += a_.transpose() * sigma_rp_;
   for (int k : lower_) rhs_[k] += mu / dist_l_[k];
   for (int k : upper_) rhs_[k] -= mu / dist_u_[k];
@@ -315,9 +322,8 @@ bool DenseInteriorPoint::solve_step(double mu, const Vec& r_p, const Vec& c_eq) 
     dy_ = kkt_sol_.tail(me_);
   }
   if (!dx_.allFinite() || !dy_.allFinite()) return false;
-  ds_ = r_p;
-  ds_.noalias() += a_ * dx_;
-  for (int j = 0; j < mi_; ++j) dz_[j] = mu / s_[j] - z_[j] - sigma_[j] * ds_[j];
+  a_dx_.noalias() = a_ * dx_;
+  for (int j = 0; j < mi_; ++j) dz_[j] = sigma_rp_[j] - z_[j] - sigma_[j] * a_dx_[j];
   dvl_.setZero();
   dvu_.setZero();
   for (int k : lower_) dvl_[k] = mu / dist_l_[k] - vl_[k] - vl_[k] / dist_l_[k] * dx_[k];
@@ -325,9 +331,10 @@ bool DenseInteriorPoint::solve_step(double mu, const Vec& r_p, const Vec& c_eq) 
   return true;
 }
 
-// Fraction-to-the-boundary step for the slacks and the bounded variables along (dx, ds).
+// Fraction-to-the-boundary step for the bounded variables along dx (slacks and elastics are
+// reset at every point, never stepped).
 double DenseInteriorPoint::primal_step_length(double tau) const {
-  double alpha = fraction_to_boundary(s_, ds_, tau);
+  double alpha = 1.0;
   for (int k : lower_)
     if (dx_[k] < 0.0) alpha = std::min(alpha, -tau * dist_l_[k] / dx_[k]);
   for (int k : upper_)
@@ -335,14 +342,43 @@ double DenseInteriorPoint::primal_step_length(double tau) const {
   return alpha;
 }
 
+// The s, t ≥ 0 with s − t = c minimising ν t − μ log s − μ log t, row by row: the roots of
+// ν t (c + t) = μ (2t + c), written without cancellation on either side of c = 0.
+void DenseInteriorPoint::reset_rows(const Vec& c, double mu, Vec& s, Vec& t) const {
+  for (int j = 0; j < mi_; ++j) {
+    const double nc = nu_ * c[j];
+    const double r = std::hypot(nc, 2.0 * mu);
+    if (nc >= 0.0) {
+      s[j] = (2.0 * mu + nc + r) / (2.0 * nu_);
+      t[j] = (2.0 * mu + 4.0 * mu * mu / (r + nc)) / (2.0 * nu_);
+    } else {
+      s[j] = (2.0 * mu + 4.0 * mu * mu / (r - nc)) / (2.0 * nu_);
+      t[j] = (2.0 * mu - nc + r) / (2.0 * nu_);
+    }
+  }
+}
+
+// z kept within [μ/(κ s), κ μ/s] and ν − z within [μ/(κ t), κ μ/t] (as IPOPT's κ_Σ rule); the
+// interval is never empty since μ/s + μ/t = ν at the reset s, t.
+void DenseInteriorPoint::clamp_row_duals(double mu) {
+  for (int j = 0; j < mi_; ++j) {
+    const double lo = std::max(mu / (kKappaSigma * s_[j]), nu_ - kKappaSigma * mu / t_[j]);
+    const double hi = std::min(kKappaSigma * mu / s_[j], nu_ - mu / (kKappaSigma * t_[j]));
+    z_[j] = std::clamp(z_[j], lo, hi);
+  }
+}
+
+// The merit at x: f, the rows' barrier-penalty at their reset s and t, the bounds' barrier and
+// the equalities' ℓ1 penalty.
 double DenseInteriorPoint::merit(double f, const Vec& c, const Vec& c_eq, const Vec& x,
-                                 const Vec& s, double mu) const {
+                                 double mu) {
+  reset_rows(c, mu, st_, tt_);
+  double rows = 0.0;
+  for (int j = 0; j < mi_; ++j) rows += nu_ * tt_[j] - mu * (std::log(st_[j]) + std::log(tt_[j]));
   double barrier = 0.0;
-  for (int j = 0; j < mi_; ++j) barrier += std::log(s[j]);
   for (int k : lower_) barrier += std::log(x[k] - xl_[k]);
   for (int k : upper_) barrier += std::log(xu_[k] - x[k]);
-  const double theta = (c - s).lpNorm<1>() + c_eq.lpNorm<1>();
-  return f - mu * barrier + penalty_ * theta;
+  return f + rows - mu * barrier + penalty_ * c_eq.lpNorm<1>();
 }
 
 // Limited-memory damped BFGS (Powell) on the Lagrangian's x-gradient, as IPOPT's L-BFGS: W is
@@ -437,12 +473,13 @@ std::vector<std::string> DenseInteriorPoint::check_derivatives() {
 void DenseInteriorPoint::log(int iteration, double mu, double error, double alpha) const {
   if (o_.print_level <= 0) return;
   std::cerr << "dense " << iteration << ": f " << number(f_) << " err " << number(error)
-            << " viol " << number(r_p_.size() ? r_p_.cwiseMin(0.0).cwiseAbs().maxCoeff() : 0.0)
-            << " mu " << number(mu) << " nu " << number(penalty_) << " alpha " << number(alpha);
+            << " viol " << number(c_.size() ? c_.cwiseMin(0.0).cwiseAbs().maxCoeff() : 0.0)
+            << " mu " << number(mu) << " nu " << number(nu_) << " alpha " << number(alpha);
   if (o_.print_level >= 2) {
     // The parts of the error, and where x is against its bounds.
     double comp = 0.0;
-    for (int j = 0; j < mi_; ++j) comp = std::max(comp, std::abs(s_[j] * z_[j] - mu));
+    for (int j = 0; j < mi_; ++j)
+      comp = std::max({comp, std::abs(s_[j] * z_[j] - mu), std::abs(t_[j] * (nu_ - z_[j]) - mu)});
     double bound_gap = std::numeric_limits<double>::infinity();
     for (int k : lower_) bound_gap = std::min(bound_gap, dist_l_[k]);
     for (int k : upper_) bound_gap = std::min(bound_gap, dist_u_[k]);
@@ -505,11 +542,18 @@ SolveResult DenseInteriorPoint::run() {
   build_rows(g_, c_, c_eq_);
 
   double mu = o_.dense_mu_init > 0.0 ? o_.dense_mu_init : o_.mu_init;
+  if (o_.dense_elastic_init > 0.0) nu_ = o_.dense_elastic_init;
+  if (warm && mi_ > 0) {
+    double largest = 0.0;
+    for (int j = 0; j < mi_; ++j)
+      largest = std::max(largest, std::abs(warm_->multipliers_g[row_index_[static_cast<std::size_t>(j)]]));
+    nu_ = std::max(nu_, 10.0 * largest);
+  }
   s_.resize(mi_);
-  for (int j = 0; j < mi_; ++j) s_[j] = std::max(c_[j], push * std::max(1.0, std::abs(c_[j])));
-  z_.resize(mi_);
-  // Centred where the slack is large: far rows start with little weight in ∇L.
-  for (int j = 0; j < mi_; ++j) z_[j] = std::min(1.0, mu / s_[j]);
+  t_.resize(mi_);
+  reset_rows(c_, mu, s_, t_);
+  // The primal multipliers μ/s: little weight for far rows, about ν for violated ones.
+  z_ = (mu / s_.array()).matrix();
   y_ = Vec::Zero(me_);
   vl_ = Vec::Zero(n_);
   vu_ = Vec::Zero(n_);
@@ -519,8 +563,9 @@ SolveResult DenseInteriorPoint::run() {
     // IPOPT's signs: L = f + Σ λ_i g_i, an active lower side has λ_i < 0.
     for (int j = 0; j < mi_; ++j) {
       const double lambda = warm_->multipliers_g[row_index_[static_cast<std::size_t>(j)]];
-      z_[j] = std::max(1e-9, row_sign_[j] > 0 ? -lambda : lambda);
+      z_[j] = row_sign_[j] > 0 ? -lambda : lambda;
     }
+    clamp_row_duals(mu);
     for (int j = 0; j < me_; ++j) y_[j] = -warm_->multipliers_g[eq_index_[static_cast<std::size_t>(j)]];
     for (int k : lower_) vl_[k] = std::max(1e-9, warm_->multipliers_xl[k]);
     for (int k : upper_) vu_[k] = std::max(1e-9, warm_->multipliers_xu[k]);
@@ -530,6 +575,7 @@ SolveResult DenseInteriorPoint::run() {
   int acceptable = 0;
   double alpha = 0.0;
   bool restarted = false;
+  double last_row_violation = std::numeric_limits<double>::infinity();
   for (int iter = 0;; ++iter) {
     compute_residuals();
     const double error = optimality_error(0.0);
@@ -549,15 +595,58 @@ SolveResult DenseInteriorPoint::run() {
     const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
     if (elapsed > o_.max_wall_time)
       return finish(SolveStatus::kMaxTime, "wall-clock limit of " + number(o_.max_wall_time) + " s reached");
-    while (mu > mu_min && optimality_error(mu) <= kKappaEps * mu)
-      mu = std::max(mu_min, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+    // A barrier problem solved with an inequality row still violated, and the violation no
+    // longer shrinking: the elastic penalty is too weak for the multiplier that row needs (or
+    // no point meets every row: then ν runs away).
+    const double row_violation = mi_ > 0 ? std::max(0.0, -c_.minCoeff()) : 0.0;
+    const bool stalled = row_violation > 0.9 * last_row_violation;
+    last_row_violation = row_violation;
+    if (row_violation > o_.constraint_tolerance && stalled &&
+        optimality_error(mu) <= kKappaEps * mu) {
+      if (nu_ >= kMaxElastic)
+        return finish(SolveStatus::kInfeasible, "converging to a point that violates the constraints");
+      nu_ *= 10.0;
+      reset_rows(c_, mu, s_, t_);
+      clamp_row_duals(mu);
+      compute_residuals();
+    } else {
+      const double mu_before = mu;
+      while (mu > mu_min && optimality_error(mu) <= kKappaEps * mu)
+        mu = std::max(mu_min, std::min(kKappaMu * mu, std::pow(mu, kThetaMu)));
+      if (mu != mu_before) {
+        reset_rows(c_, mu, s_, t_);
+        clamp_row_duals(mu);
+      }
+    }
 
-    if (!factor_step_matrix() || !solve_step(mu, r_p_, c_eq_))
+    if (!factor_step_matrix() || !solve_step(mu, c_, c_eq_))
       return finish(SolveStatus::kNumericalError, "the Newton matrix could not be factored");
     const double tau = std::max(0.99, 1.0 - mu);
+    // Slope of the merit along dx (its rows' part: ψ'(c_j) = −μ/s_j at the reset s, t).
+    const auto merit_slope = [&] {
+      double slope = grad_.dot(dx_);
+      for (int j = 0; j < mi_; ++j) slope -= mu * a_dx_[j] / s_[j];
+      for (int k : lower_) slope -= mu * dx_[k] / dist_l_[k];
+      for (int k : upper_) slope += mu * dx_[k] / dist_u_[k];
+      return slope;
+    };
+    double slope_barrier = merit_slope();
+    const double theta = c_eq_.lpNorm<1>();
+    if (slope_barrier >= 0.0 && theta == 0.0) {
+      // The primal-dual step climbs the merit: take the primal one (z = μ/s, the merit's own
+      // Newton step on a positive definite matrix), which descends.
+      z_ = (mu / s_.array()).matrix();
+      if (!factor_step_matrix() || !solve_step(mu, c_, c_eq_))
+        return finish(SolveStatus::kNumericalError, "the Newton matrix could not be factored");
+      slope_barrier = merit_slope();
+    }
     const double alpha_p = primal_step_length(tau);
     const auto dual_step_length = [&] {
-      double a = fraction_to_boundary(z_, dz_, tau);
+      double a = 1.0;
+      for (int j = 0; j < mi_; ++j) {
+        if (dz_[j] < 0.0) a = std::min(a, -tau * z_[j] / dz_[j]);
+        if (dz_[j] > 0.0) a = std::min(a, tau * (nu_ - z_[j]) / dz_[j]);
+      }
       for (int k : lower_)
         if (dvl_[k] < 0.0) a = std::min(a, -tau * vl_[k] / dvl_[k]);
       for (int k : upper_)
@@ -565,59 +654,50 @@ SolveResult DenseInteriorPoint::run() {
       return a;
     };
 
-    // Merit slope along the step; raise the penalty until the step is a descent direction.
-    double slope_barrier = grad_.dot(dx_);
-    for (int j = 0; j < mi_; ++j) slope_barrier -= mu * ds_[j] / s_[j];
-    for (int k : lower_) slope_barrier -= mu * dx_[k] / dist_l_[k];
-    for (int k : upper_) slope_barrier += mu * dx_[k] / dist_u_[k];
-    const double theta = r_p_.lpNorm<1>() + c_eq_.lpNorm<1>();
+    // Equality rows: raise their penalty until the step is a descent direction.
     if (theta > 0.0) {
       const double curvature = std::max(0.0, 0.5 * dx_.dot(w_ * dx_));
       const double needed = (slope_barrier + curvature) / ((1.0 - kRho) * theta);
       if (needed > penalty_) penalty_ = needed + 1.0;
     }
     if (penalty_ > kMaxPenalty)
-      return finish(SolveStatus::kInfeasible, "converging to a point that violates the constraints");
+      return finish(SolveStatus::kInfeasible, "converging to a point that violates the equality constraints");
     const double slope = slope_barrier - penalty_ * theta;
-    const double phi0 = merit(f_, c_, c_eq_, x_, s_, mu);
+    const double phi0 = merit(f_, c_, c_eq_, x_, mu);
 
-    double f_trial = 0.0;
+    double f_trial = 0.0, phi_trial = 0.0;
     bool accepted = false;
     alpha = alpha_p;
     // Armijo on the merit at x + a·dx; `reference` is the step length the decrease is asked of.
     const auto try_point = [&](double a, double reference) {
       xt_ = x_ + a * dx_;
-      st_ = s_ + a * ds_;
       if (!evaluate_values(xt_, f_trial, gt_)) return false;
       build_rows(gt_, ct_, c_eq_t_);
-      return merit(f_trial, ct_, c_eq_t_, xt_, st_, mu) <= phi0 + kArmijo * reference * slope;
+      phi_trial = merit(f_trial, ct_, c_eq_t_, xt_, mu);
+      return phi_trial <= phi0 + kArmijo * reference * slope;
     };
     accepted = try_point(alpha, alpha);
-    // Second-order corrections (as IPOPT's): where the full step leaves the curved constraints
-    // (the Maratos effect), correct it for their value there with the same matrix.
-    if (!accepted && std::isfinite(f_trial)) {
-      double theta_trial = (ct_ - st_).lpNorm<1>() + (c_eq_t_).lpNorm<1>();
-      if (theta_trial >= theta) {
-        r_p_soc_ = r_p_;
-        c_eq_soc_ = c_eq_;
-        double alpha_soc = alpha_p;
-        for (int k = 0; k < kMaxCorrections && !accepted; ++k) {
-          r_p_soc_ = alpha_soc * r_p_soc_ + (ct_ - st_);
-          c_eq_soc_ = alpha_soc * c_eq_soc_ + c_eq_t_;
-          if (!solve_step(mu, r_p_soc_, c_eq_soc_)) break;
-          alpha_soc = primal_step_length(tau);
-          accepted = try_point(alpha_soc, alpha_p);
-          if (accepted) {
-            alpha = alpha_soc;
-            break;
-          }
-          const double theta_soc = (ct_ - st_).lpNorm<1>() + (c_eq_t_).lpNorm<1>();
-          if (!std::isfinite(theta_soc) || theta_soc > kKappaSoc * theta_trial) break;
-          theta_trial = theta_soc;
+    // Second-order corrections (as IPOPT's) where the full step leaves curved rows (the
+    // Maratos effect): the same matrix, the rows' model moved so that the step lands on their
+    // value at the trial point (c̃ = c(x + αd) − αAd), the equalities' as IPOPT accumulates it.
+    if (!accepted && std::isfinite(f_trial) && (mi_ > 0 || c_eq_t_.lpNorm<1>() >= theta)) {
+      c_eq_soc_ = c_eq_;
+      double alpha_soc = alpha_p, phi_last = phi_trial;
+      for (int k = 0; k < kMaxCorrections && !accepted; ++k) {
+        c_soc_ = ct_ - alpha_soc * a_dx_;
+        c_eq_soc_ = alpha_soc * c_eq_soc_ + c_eq_t_;
+        if (!solve_step(mu, c_soc_, c_eq_soc_)) break;
+        alpha_soc = primal_step_length(tau);
+        accepted = try_point(alpha_soc, alpha_p);
+        if (accepted) {
+          alpha = alpha_soc;
+          break;
         }
-        if (!accepted && !solve_step(mu, r_p_, c_eq_))  // back to the plain step
-          return finish(SolveStatus::kNumericalError, "the Newton step is not finite");
+        if (!std::isfinite(phi_trial) || phi_trial >= phi_last) break;
+        phi_last = phi_trial;
       }
+      if (!accepted && !solve_step(mu, c_, c_eq_))  // back to the plain step
+        return finish(SolveStatus::kNumericalError, "the Newton step is not finite");
     }
     for (int bt = 1; bt < kMaxBacktracks && !accepted; ++bt) {
       alpha *= 0.5;
@@ -634,7 +714,7 @@ SolveResult DenseInteriorPoint::run() {
         evaluate_derivatives();
         continue;
       }
-      if (theta > o_.constraint_tolerance)
+      if (violation > o_.constraint_tolerance)
         return finish(SolveStatus::kInfeasible, "no step reduces the constraint violation");
       return finish(SolveStatus::kNumericalError, "line search failed");
     }
@@ -648,8 +728,7 @@ SolveResult DenseInteriorPoint::run() {
     g_ = gt_;
     c_ = ct_;
     c_eq_ = c_eq_t_;
-    // Slack reset: s ≥ c never raises the merit and removes slack the constraints do not need.
-    s_ = st_.cwiseMax(c_);
+    reset_rows(c_, mu, s_, t_);
     evaluate_derivatives();
     if (!grad_.allFinite() || !jac_.allFinite())
       return finish(SolveStatus::kNumericalError, "non-finite derivatives");
@@ -657,8 +736,7 @@ SolveResult DenseInteriorPoint::run() {
     vl_ += alpha_d * dvl_;
     vu_ += alpha_d * dvu_;
     y_ += alpha * dy_;
-    for (int j = 0; j < mi_; ++j)
-      z_[j] = std::clamp(z_[j], mu / (kKappaSigma * s_[j]), kKappaSigma * mu / s_[j]);
+    clamp_row_duals(mu);
     update_hessian(step_x);
   }
 }

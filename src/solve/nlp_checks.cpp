@@ -111,6 +111,9 @@ void validate_options(const SolverOptions& o, const NlpProblem& problem, const c
   if (!(o.dense_mu_init >= 0.0) || !std::isfinite(o.dense_mu_init))
     fail("dense_mu_init = " + std::to_string(o.dense_mu_init) +
          " should be finite and >= 0 (0: mu_init)");
+  if (!(o.dense_elastic_init >= 0.0) || !std::isfinite(o.dense_elastic_init))
+    fail("dense_elastic_init = " + std::to_string(o.dense_elastic_init) +
+         " should be finite and >= 0 (0: the default 1)");
   if (o.print_level < 0 || o.print_level > 12)
     fail("print_level = " + std::to_string(o.print_level) + " should be in [0, 12]");
   if (!positive(o.derivative_test_tolerance))

@@ -39,9 +39,21 @@ SolveResult solve(NlpProblem& problem, const SolverOptions& options,
                   const std::optional<WarmStart>& warm) {
   if (options.backend != SolverBackend::kDense) return solve_ipopt(problem, options, warm);
   SolveResult dense = solve_dense(problem, options, warm);
-  if (succeeded(dense.status) || dense.status == SolveStatus::kProblemError ||
-      !options.ipopt_fallback)
-    return dense;
+  const auto final = [](const SolveResult& r) {
+    return succeeded(r.status) || r.status == SolveStatus::kProblemError;
+  };
+  if (!final(dense) && options.dense_mu_init <= 0.0 && options.dense_elastic_init <= 0.0) {
+    // A start-dependent failure (most often a local minimum of the violation): the second
+    // start, a lower μ₀ and a stiff penalty, follows another path (docs/solver.md).
+    SolverOptions second = options;
+    second.dense_mu_init = std::min(options.mu_init, kDenseSecondStart.mu_init);
+    second.dense_elastic_init = kDenseSecondStart.elastic_init;
+    SolveResult retry = solve_dense(problem, second, warm);
+    retry.solve_ms += dense.solve_ms;
+    retry.iterations += dense.iterations;
+    dense = std::move(retry);
+  }
+  if (final(dense) || !options.ipopt_fallback) return dense;
   SolveResult reference = solve_ipopt(problem, options, warm);
   reference.fallback = true;
   reference.dense_status = dense.status;

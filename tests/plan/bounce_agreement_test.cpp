@@ -1,13 +1,12 @@
 // Issue 7, "same answers", for the bounce posture NLP alone: seeded random moves between two
 // random postures in front of ARoS with an obstacle (box, cylinder or sphere) on the direct
 // movement's hand path, each bounce NLP solved by IPOPT, by the dense backend alone and by the
-// dense backend with its IPOPT fallback (the planner's choice `dense`). Every answer is
+// dense backend with its IPOPT fallback (the planner's default). Every answer is
 // re-checked by solve_bounce_posture itself (every pair at every constraint sample). Cases
 // where the direct movement is clear or the bounce cannot be posed are not counted.
-// HUMP_PROPERTY_CASES / _SEED override 200 / 91 (500 cases take about 5 min here).
+// HUMP_PROPERTY_CASES / _SEED override 200 / 91 (500 cases take about 2.5 min here).
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <iostream>
 #include <random>
 
@@ -128,32 +127,24 @@ Agreement run_cases() {
   return n;
 }
 
+// The dense bounce (two starts, the better answer kept) solves every bounce IPOPT solves and
+// is worse than IPOPT's in at most 5 % of the cases both solve (a nonconvex problem: either
+// solver may pass an obstacle on the costlier side). Measured: 2 of 151 worse, 19 better
+// (seed 91, 200 cases); 1 of 89 (seed 5, 120); 9 of 404, 81 better (seed 7, 500). Before the
+// elastic rows (one start): 25 of 89 solved, 10 of 89 worse with the IPOPT fallback.
 TEST(BackendAgreementProperty, BouncePosturesOfRandomMovesPastAnObstacle) {
   const Agreement n = run_cases();
   RecordProperty("posed", n.posed);
   RecordProperty("ok_ipopt", n.ok_ipopt);
   RecordProperty("ok_dense", n.ok_dense);
   RecordProperty("ok_fallback", n.ok_fallback);
+  RecordProperty("worse", n.worse);
   // Enough cases collide to mean something.
   ASSERT_GE(n.posed, n.cases / 4);
-  // The dense backend with its IPOPT fallback solves everything IPOPT solves: a dense answer
-  // must pass the same re-check, and a failed dense solve hands over to IPOPT.
-  EXPECT_GE(n.ok_fallback, n.ok_ipopt);
-}
-
-// What would make the dense backend the bounce default (issue 7, item 5): its answers no
-// worse than IPOPT's in 95 % of the cases both solve. It is not so yet — 10 of 89 worse with
-// the fallback, the dense backend alone solving 25 of IPOPT's 89 (120 cases, seed 5,
-// docs/performance.md) — so the default keeps IPOPT for bounces, and this runs only with
-// HUMP_RUN_DISAGREEMENTS=1 (it fails there until the dense bounce is good enough).
-TEST(BackendAgreementProperty, DenseBounceAnswersAreNoWorseThanIpopts) {
-  if (!std::getenv("HUMP_RUN_DISAGREEMENTS"))
-    GTEST_SKIP() << "known limit: the dense bounce lands in worse local optima than IPOPT in "
-                    "about 11 % of random cases (HUMP_RUN_DISAGREEMENTS=1 runs it)";
-  const Agreement n = run_cases();
-  EXPECT_LE(n.worse_fallback, n.both_fallback / 20);
-  EXPECT_LE(n.worse, n.both / 20);
   EXPECT_GE(n.ok_dense, n.ok_ipopt);
+  EXPECT_GE(n.ok_fallback, n.ok_ipopt);
+  EXPECT_LE(n.worse, n.both / 20);
+  EXPECT_LE(n.worse_fallback, n.both_fallback / 20);
 }
 
 }  // namespace

@@ -51,22 +51,21 @@ struct PlannerSettings {
   /// Dense check after planning: samples per planner step (≥ 10).
   int dense_check_factor = 10;
   /// Solver settings per NLP kind (the original's IPOPT: tol 1e-6 / 1e-3, acceptable 1e-3 /
-  /// 1e-2). Target postures use the dense backend (agrees with IPOPT on 500 seeded poses,
-  /// 285× faster); bounce postures stay on IPOPT: the dense backend's answers sit exactly on
-  /// the clearance floor and fail the dense check between samples more often
-  /// (docs/performance.md).
+  /// 1e-2). Both use the dense backend, with the IPOPT fallback: on seeded random problems it
+  /// solves at least as many as IPOPT, lands in a worse local optimum less often than IPOPT
+  /// does, and is 100–900× faster (docs/performance.md, "Same answers").
   SolverOptions target_solver = {.backend = SolverBackend::kDense, .tolerance = 1e-6,
                                  .acceptable_tolerance = 1e-3};
   /// Bounce solves stop by iterations, not wall time, so a plan does not depend on the
   /// machine's load (a 10 s limit made T2O3TY plan alone and fail beside other processes);
   /// the wall time stays as a guard against a hang.
-  SolverOptions bounce_solver = {.backend = SolverBackend::kIpopt, .tolerance = 1e-3,
+  SolverOptions bounce_solver = {.backend = SolverBackend::kDense, .tolerance = 1e-3,
                                  .acceptable_tolerance = 1e-2, .max_iterations = 1000,
                                  .max_wall_time = 120.0};
 };
 
-/// Which solvers a plan uses: the settings as given (kDefault: target postures dense, bounce
-/// postures IPOPT), everything on IPOPT (the paper's reference), or everything dense (with the
+/// Which solvers a plan uses: the settings as given (kDefault: by default both dense with the
+/// IPOPT fallback, unless the scenario file says otherwise), everything on IPOPT (the paper's reference), or everything dense (with the
 /// IPOPT fallback). `hump plan --solver`, `hump bench`'s hump-ipopt and hump-dense.
 enum class SolverChoice { kDefault, kIpopt, kDense };
 /// "default", "ipopt", "dense"; empty for anything else.

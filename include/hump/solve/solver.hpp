@@ -41,6 +41,10 @@ struct SolverOptions {
   /// IPOPT fallback of a failed dense solve, keep mu_init (a solve that starts near its
   /// answer can start the dense solver low without changing the reference's behaviour).
   double dense_mu_init = 0.0;
+  /// > 0: the dense backend's first ℓ1 penalty ν of its elastic inequality rows instead of 1
+  /// (it grows tenfold while a row stays violated; a warm start raises it to 10× the largest
+  /// given multiplier). solve_bounce_posture sets both per start (docs/solver.md).
+  double dense_elastic_init = 0.0;
   bool warm_start = false;       ///< start from the given multipliers as well as x
   int print_level = 0;           ///< IPOPT print_level: 0 silent … 12
   bool derivative_test = false;  ///< run IPOPT's first-order derivative checker
@@ -113,8 +117,18 @@ SolveResult solve_ipopt(NlpProblem& problem, const SolverOptions& options,
 SolveResult solve_dense(NlpProblem& problem, const SolverOptions& options,
                         const std::optional<WarmStart>& warm = std::nullopt);
 
-/// solve_ipopt or solve_dense, as options.backend says (with the IPOPT fallback of
-/// options.ipopt_fallback).
+/// A start of the dense backend: initial barrier parameter μ₀ and elastic penalty ν₀.
+struct DenseStart {
+  double mu_init;
+  double elastic_init;
+};
+/// The dense backend's second start, after the first (mu_init, ν₀ = 1): solve() tries it when
+/// the first fails, solve_bounce_posture always (keeping the better answer).
+inline constexpr DenseStart kDenseSecondStart{0.01, 1e3};
+
+/// solve_ipopt or solve_dense, as options.backend says. With kDense and neither dense_mu_init
+/// nor dense_elastic_init set, a failed solve is retried from kDenseSecondStart; then the
+/// IPOPT fallback of options.ipopt_fallback.
 SolveResult solve(NlpProblem& problem, const SolverOptions& options,
                   const std::optional<WarmStart>& warm = std::nullopt);
 
