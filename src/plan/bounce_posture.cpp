@@ -26,6 +26,8 @@ constexpr double kLimitSlack = 1e-9;
 // IPOPT's in 5–10 % of random moves, rarely both (tests/plan/bounce_agreement_test.cpp,
 // docs/performance.md). The best re-checked answer wins.
 constexpr DenseStart kDenseStarts[] = {{0.1, 1.0}, kDenseSecondStart};
+// The dense μ₀ of working-set rounds after the first (see solve_rounds).
+constexpr double kLaterRoundMu = 1e-4;
 
 // A joint frame of a kinematic chain: the frame, its joint and the coupling of its angle.
 struct ChainLink {
@@ -650,7 +652,12 @@ BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& so
   for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
     problem.set_working_set(working.rows);
     problem.set_start(working.y);
-    const SolveResult r = solve(problem, solver);
+    // A later round starts at the previous answer, only its new rows short: a low μ₀ keeps
+    // it there (from the start's μ₀ the toy move's repair wandered through 7 rounds, 440 ms).
+    SolverOptions o = solver;
+    if (round > 0 && o.backend == SolverBackend::kDense)
+      o.dense_mu_init = std::min(o.dense_mu_init > 0.0 ? o.dense_mu_init : o.mu_init, kLaterRoundMu);
+    const SolveResult r = solve(problem, o);
     ++out.solves;
     out.solver_status = r.status;
     out.record.iterations += r.iterations;

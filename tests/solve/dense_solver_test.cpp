@@ -87,6 +87,71 @@ TEST(SolveDense, InfeasibleIterationAndTimeLimits) {
   EXPECT_EQ(limited.x.size(), 4);
 }
 
+// min −k x s.t. x ≤ 1, x ∈ [−10, 10]: the row's multiplier is k, far above the elastic
+// penalty's first ν = 1, so the penalised problem's first answer sits at x's bound with the
+// row violated; ν must grow past k before the answer is x = 1.
+class SteepPull : public NlpProblem {
+ public:
+  explicit SteepPull(double k) : k_(k) {}
+  int num_variables() const override { return 1; }
+  int num_constraints() const override { return 1; }
+  void bounds(Eigen::Ref<Eigen::VectorXd> xl, Eigen::Ref<Eigen::VectorXd> xu,
+              Eigen::Ref<Eigen::VectorXd> gl, Eigen::Ref<Eigen::VectorXd> gu) const override {
+    xl << -10.0;
+    xu << 10.0;
+    gl << -kNlpInfinity;
+    gu << 1.0;
+  }
+  void initial_point(Eigen::Ref<Eigen::VectorXd> x0) const override { x0 << 0.0; }
+  SparsityPattern jacobian_structure() const override { return {{0}, {0}}; }
+  void new_point(const Eigen::VectorXd& x) override { x_ = x[0]; }
+  double objective() override { return -k_ * x_; }
+  void gradient(Eigen::Ref<Eigen::VectorXd> g) override { g << -k_; }
+  void constraints(Eigen::Ref<Eigen::VectorXd> g) override { g << x_; }
+  void jacobian_values(Eigen::Ref<Eigen::VectorXd> v) override { v << 1.0; }
+  std::string name() const override { return "steep_pull"; }
+
+ private:
+  double k_;
+  double x_ = 0.0;
+};
+
+TEST(SolveDense, ElasticPenaltyGrowsPastTheMultiplierARowNeeds) {
+  for (const double k : {0.5, 100.0, 1e5}) {
+    SteepPull p(k);
+    const SolveResult r = solve_dense(p, dense_options());
+    ASSERT_TRUE(r) << "k " << k << ": " << r.message;
+    EXPECT_NEAR(r.x[0], 1.0, 1e-6) << "k " << k;
+    EXPECT_NEAR(r.multipliers_g[0], k, 1e-3 * k) << "k " << k;
+  }
+  SolverOptions bad = dense_options();
+  bad.dense_elastic_init = -1.0;
+  SteepPull p(1.0);
+  EXPECT_THROW(solve_dense(p, bad), std::invalid_argument);
+}
+
+// A start far outside the polytope (every violated row by up to several units) reaches the
+// projection IPOPT finds: the elastic rows make the start a point of the penalised problem.
+class HalfSpacesFarStart : public HalfSpaces {
+ public:
+  using HalfSpaces::HalfSpaces;
+  void initial_point(Eigen::Ref<Eigen::VectorXd> x0) const override {
+    x0 = Eigen::VectorXd::LinSpaced(7, 3.0, 9.0);
+  }
+};
+
+TEST(SolveDense, StartFarOutsideTheFeasibleSetReachesIpoptsOptimum) {
+  for (const int m : {24, 200, 1000}) {
+    HalfSpacesFarStart a(m), b(m);
+    const SolveResult ref = solve_ipopt(a, SolverOptions{});
+    const SolveResult r = solve_dense(b, dense_options());
+    ASSERT_TRUE(ref) << m;
+    ASSERT_TRUE(r) << m << ": " << r.message;
+    EXPECT_LT(r.max_violation, 1e-6);
+    EXPECT_NEAR(r.objective, ref.objective, 1e-4 * std::max(1.0, ref.objective)) << m;
+  }
+}
+
 class ThrowingHs71 : public Hs71 {
  public:
   int calls = 0;
