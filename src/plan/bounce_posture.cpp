@@ -419,13 +419,19 @@ void BouncePostureProblem::build_structure() {
   update_working_structure();
 }
 
-void BouncePostureProblem::update_working_structure() {
-  structure_ = {};
+// Built when a solver asks (once per solve), not per working set: the constructor's working
+// set of every screened row (thousands on the toy pick's repair) was built and thrown away.
+SparsityPattern BouncePostureProblem::jacobian_structure() const {
+  SparsityPattern structure;
   for (int r = 0; r < num_constraints(); ++r)
     for (int c : pair_columns_[working(r).pair]) {
-      structure_.rows.push_back(r);
-      structure_.cols.push_back(c);
+      structure.rows.push_back(r);
+      structure.cols.push_back(c);
     }
+  return structure;
+}
+
+void BouncePostureProblem::update_working_structure() {
   std::vector<bool> used(tau_.size(), false);
   for (int r = 0; r < num_constraints(); ++r) used[working(r).sample] = true;
   active_samples_.clear();

@@ -115,7 +115,7 @@ class BouncePostureProblem : public NlpProblem {
               Eigen::Ref<Eigen::VectorXd> g_lower,
               Eigen::Ref<Eigen::VectorXd> g_upper) const override;
   void initial_point(Eigen::Ref<Eigen::VectorXd> x0) const override { x0 = y0_; }
-  SparsityPattern jacobian_structure() const override { return structure_; }
+  SparsityPattern jacobian_structure() const override;
   void new_point(const Eigen::VectorXd& y) override;
   double objective() override;
   void gradient(Eigen::Ref<Eigen::VectorXd> grad) override;
@@ -204,7 +204,6 @@ class BouncePostureProblem : public NlpProblem {
   std::vector<int> working_;
   // Per pair: the variables its Jacobian row can depend on (structural non-zeros).
   std::vector<std::vector<int>> pair_columns_;
-  SparsityPattern structure_;
 
   // Cache of the current point.
   Eigen::VectorXd y_, theta_b_;
