@@ -40,7 +40,7 @@ TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
   const Kinematics kin(problem.robot);
   KinematicsData d = kin.make_data();
   std::mt19937 rng(test::property_seed(71));
-  const int cases = test::property_cases(100);
+  const int cases = test::property_cases(200);
   const ClearanceSet cs = make_target_clearances(problem.robot, problem.scene, {}, problem.settings);
   int ok_ipopt = 0, ok_dense = 0, both = 0, worse = 0, better = 0;
   double ms_ipopt = 0.0, ms_dense = 0.0;
@@ -87,7 +87,8 @@ TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
   // Two local solvers of a nonconvex problem land in different optima now and then; the rule
   // (as for bounce postures, bounce_agreement_test.cpp): dense worse in at most 5 % of the
   // cases both solve, and no more often than IPOPT is worse than dense. Measured at 500 cases
-  // (seed 71): dense 396 solved, IPOPT 370; dense worse in 10 of 354, better in 30.
+  // (seed 71): dense 396 solved, IPOPT 370; dense worse in 10 of 354, better in 30; at the
+  // default 200: dense 158, IPOPT 145, worse in 6 of 141, better in 14.
   EXPECT_GE(ok_dense, ok_ipopt);
   EXPECT_LE(worse, both / 20) << "dense lands in a worse local optimum in more than 5 % of cases";
   EXPECT_LE(worse, better) << "dense lands in worse local optima more often than IPOPT does";

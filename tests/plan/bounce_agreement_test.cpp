@@ -4,7 +4,10 @@
 // dense backend with its IPOPT fallback (the planner's default). Every answer is
 // re-checked by solve_bounce_posture itself (every pair at every constraint sample). Cases
 // where the direct movement is clear or the bounce cannot be posed are not counted.
-// HUMP_PROPERTY_CASES / _SEED override 200 / 91 (500 cases take about 2.5 min here).
+// HUMP_PROPERTY_CASES / _SEED override 300 / 91 (500 cases take about 2.5 min here). With
+// the 200 target postures and 20 whole moves of backend_agreement_test.cpp and the 40
+// polytopes of dense_solver_test.cpp, the default run compares the backends on 560 seeded
+// random problems.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -63,7 +66,7 @@ Agreement run_cases() {
   const Kinematics kin(problem.robot);
   KinematicsData d = kin.make_data();
   std::mt19937 rng(test::property_seed(91));
-  const int cases = test::property_cases(200);
+  const int cases = test::property_cases(300);
   SolverOptions ipopt = problem.settings.bounce_solver, dense = ipopt, fallback = ipopt;
   ipopt.backend = SolverBackend::kIpopt;
   dense.backend = fallback.backend = SolverBackend::kDense;
@@ -129,8 +132,9 @@ Agreement run_cases() {
 
 // The dense bounce (two starts, the better answer kept) solves every bounce IPOPT solves and
 // is worse than IPOPT's in at most 5 % of the cases both solve (a nonconvex problem: either
-// solver may pass an obstacle on the costlier side). Measured: 2 of 151 worse, 19 better
-// (seed 91, 200 cases); 1 of 89 (seed 5, 120); 9 of 404, 81 better (seed 7, 500). Before the
+// solver may pass an obstacle on the costlier side). Measured: 3 of 233 worse (seed 91, the
+// default 300 cases); 2 of 151, 19 better (seed 91, 200); 1 of 89 (seed 5, 120); 9 of 404,
+// 81 better (seed 7, 500). Before the
 // elastic rows (one start): 25 of 89 solved, 10 of 89 worse with the IPOPT fallback.
 TEST(BackendAgreementProperty, BouncePosturesOfRandomMovesPastAnObstacle) {
   const Agreement n = run_cases();
