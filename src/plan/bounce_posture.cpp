@@ -755,6 +755,7 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   if (g.size() == 0 || g.minCoeff() >= required) {
     out.solver_status = SolveStatus::kSolved;
     out.record.status = SolveStatus::kSolved;
+    out.record.backend = options.backend;  // the one that would have run
     out.y = working.y;
     out.theta_b = problem.bounce_posture(working.y);
     problem.new_point(working.y);

@@ -471,6 +471,12 @@ TEST(BounceAros, NoCollisionMeansNoBounce) {
   ASSERT_TRUE(r) << r.message;
   EXPECT_EQ(r.solves, 0);
   EXPECT_TRUE(r.theta_b == sw.q_start);
+  // The record names the configured backend, not a default (it said "ipopt" with dense).
+  for (const SolverBackend b : {SolverBackend::kDense, SolverBackend::kIpopt}) {
+    SolverOptions o = bounce_options();
+    o.backend = b;
+    EXPECT_EQ(solve_bounce_posture(sw.kin, set, sw.direct(), sw.spec(), o).record.backend, b);
+  }
 }
 
 TEST(BounceAros, AnAbsurdClearanceIsReportedInfeasible) {
