@@ -2,6 +2,6 @@
 target_sources(hump PRIVATE collision_set.cpp)
 target_sources(hump PRIVATE phase_check.cpp)
 target_sources(hump PRIVATE hand_posture.cpp target_posture.cpp)
-target_sources(hump PRIVATE bounce_posture.cpp)
+target_sources(hump PRIVATE bounce_posture.cpp bounce_solve.cpp)
 target_sources(hump PRIVATE planner.cpp)
 target_sources(hump PRIVATE settings.cpp)

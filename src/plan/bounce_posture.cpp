@@ -1,33 +1,28 @@
 // The bounce posture NLP (17)–(20): folded joint-limit bounds, screened clearance constraints
-// with analytic Jacobians, and the solve with its re-check. See docs/bounce-posture.md.
+// with analytic Jacobians (the solve and its re-check: bounce_solve.cpp). See
+// docs/bounce-posture.md.
 #include "hump/plan/bounce_posture.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
+#include "bounce_internal.hpp"
 #include "hump/robot/collision.hpp"
-#include "hump/scene/clearance.hpp"
 #include "hump/trajectory/closed_forms.hpp"
 
 namespace hump {
+
+using detail::pair_active;
+using detail::pair_clearance;
+
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-// Slack on the pair activity window, as in check_phase.
-constexpr double kActiveSlack = 1e-12;
 // Tolerance of the "direct movement within the true limits" check (rad).
 constexpr double kLimitSlack = 1e-9;
-// The dense backend's starts of a bounce solve (μ₀, ν₀): the bounce NLP is nonconvex (an
-// obstacle can be passed on either side) and each start lands in a worse local optimum than
-// IPOPT's in 5–10 % of random moves, rarely both (tests/plan/bounce_agreement_test.cpp,
-// docs/performance.md). The best re-checked answer wins.
-constexpr DenseStart kDenseStarts[] = {{0.1, 1.0}, kDenseSecondStart};
-// The dense μ₀ of working-set rounds after the first (see solve_rounds).
-constexpr double kLaterRoundMu = 1e-4;
 
 // A joint frame of a kinematic chain: the frame, its joint and the coupling of its angle.
 struct ChainLink {
@@ -71,16 +66,6 @@ double point_displacement_bound(const KinematicsData& data, const std::vector<Ch
   return moved;
 }
 
-bool pair_active(const ClearancePair& pair, double tau) {
-  return tau <= pair.active_until + kActiveSlack;
-}
-
-double pair_clearance(const ClearanceSet& set, int k, const Eigen::Vector3d& centre) {
-  const ClearancePair& p = set.pairs()[k];
-  const Obstacle& o = set.obstacles()[p.obstacle];
-  return signed_distance(o.shape, o.X_WO, centre).distance - set.spheres()[p.sphere].radius -
-         p.clearance;
-}
 
 std::string joint_label(int k) { return "joint " + std::to_string(k + 1); }
 
@@ -570,277 +555,6 @@ double BouncePostureProblem::displacement_bound(int sample, int sphere) const {
 
 double BouncePostureProblem::direct_clearance(int sample, int pair) const {
   return direct_g_(sample, pair);
-}
-
-// ---------------------------------------------------------------------------------------------
-// Solve and re-check.
-
-const char* to_string(BounceStatus status) {
-  switch (status) {
-    case BounceStatus::kOk:
-      return "ok";
-    case BounceStatus::kDirectOutOfLimits:
-      return "direct_out_of_limits";
-    case BounceStatus::kLimitsInfeasible:
-      return "limits_infeasible";
-    case BounceStatus::kInfeasible:
-      return "infeasible";
-    case BounceStatus::kSolverFailed:
-      return "solver_failed";
-    case BounceStatus::kRecheckFailed:
-      return "recheck_failed";
-  }
-  return "unknown";
-}
-
-namespace {
-
-// Every active pair at every interior sample of `problem` at θ_b against `required`, and the joint
-// limits at every sample: the smallest clearance and where; false with a reason if short.
-bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const ClearanceSet& set,
-             const Eigen::VectorXd& theta_b, double required, BounceResult& out) {
-  KinematicsData data = kin.make_data();
-  out.min_clearance = kInf;
-  std::ostringstream why;
-  for (int j = 0; j < problem.samples(); ++j) {
-    const Eigen::VectorXd q = problem.composite(j, theta_b);
-    for (int k = 0; k < q.size(); ++k)
-      if ((q[k] < problem.limit_lower()[k] - 1e-12 || q[k] > problem.limit_upper()[k] + 1e-12) &&
-          why.tellp() == 0)
-        why << "joint " << k + 1 << " at " << q[k] << " rad leaves [" << problem.limit_lower()[k]
-            << ", " << problem.limit_upper()[k] << "] at τ = " << problem.tau(j);
-    if (j == 0 || j + 1 == problem.samples()) continue;  // the start and target postures
-    kin.forward(q, data);
-    for (int k = 0; k < set.size(); ++k) {
-      const ClearancePair& p = set.pairs()[k];
-      if (p.self() || !pair_active(p, problem.tau(j))) continue;
-      const double g = pair_clearance(set, k, sphere_center(data, set.spheres()[p.sphere]));
-      if (g < out.min_clearance) {
-        out.min_clearance = g;
-        out.min_clearance_pair = set.pair_name(k);
-        out.min_clearance_tau = problem.tau(j);
-      }
-    }
-  }
-  if (out.min_clearance < required && why.tellp() == 0)
-    why << "clearance " << out.min_clearance_pair << " is " << out.min_clearance
-        << " m at τ = " << out.min_clearance_tau << " at the solver's bounce posture, below the "
-        << required << " m required";
-  if (why.tellp() == 0) return true;
-  out.message = why.str();
-  return false;
-}
-
-// The working set of screened clearance rows and the point the next solve starts from.
-struct WorkingSet {
-  std::vector<int> rows;
-  std::vector<bool> in_set;
-  Eigen::VectorXd y;
-
-  void add_within(const Eigen::VectorXd& g, double band) {
-    for (Eigen::Index r = 0; r < g.size(); ++r)
-      if (!in_set[static_cast<size_t>(r)] && g[r] <= band) {
-        in_set[static_cast<size_t>(r)] = true;
-        rows.push_back(static_cast<int>(r));
-      }
-  }
-};
-
-// Solves over a growing working set (a copy: every start begins from the same one) until no
-// screened pair outside it is short at the answer. Every solve starts near its answer: the
-// least-cost point's working set from the start posture, then the previous round's answer.
-// Fills out's solver record; kOk leaves the answer in out.y.
-BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& solver,
-                          const BounceSpec& spec, double required, double band,
-                          WorkingSet working, BounceResult& out) {
-  out.solver_status = SolveStatus::kSolved;  // until the solver says otherwise
-  bool settled = false;
-  for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
-    problem.set_working_set(working.rows);
-    problem.set_start(working.y);
-    // A later round starts at the previous answer, only its new rows short: a low μ₀ keeps
-    // it there (from the start's μ₀ the toy move's repair wandered through 7 rounds, 440 ms).
-    SolverOptions o = solver;
-    if (round > 0 && o.backend == SolverBackend::kDense)
-      o.dense_mu_init = std::min(o.dense_mu_init > 0.0 ? o.dense_mu_init : o.mu_init, kLaterRoundMu);
-    const SolveResult r = solve(problem, o);
-    ++out.solves;
-    out.solver_status = r.status;
-    out.record.iterations += r.iterations;
-    out.record.solve_ms += r.solve_ms;
-    out.record.max_violation = r.max_violation;
-    out.record.backend = r.backend;
-    out.record.fallbacks += r.fallback ? 1 : 0;
-    out.derivative_errors.insert(out.derivative_errors.end(), r.derivative_errors.begin(),
-                                 r.derivative_errors.end());
-    out.record.constraints = problem.num_constraints();
-    out.constraints_working = problem.num_constraints();
-    if (!succeeded(r.status)) {
-      out.record.status = r.status;
-      const std::string solver_name(to_string(r.backend));
-      if (r.status == SolveStatus::kInfeasible) {
-        out.message = "no collision-free bounce posture: " + solver_name +
-                      " found the problem locally infeasible (" + r.message + ")";
-        return BounceStatus::kInfeasible;
-      }
-      out.message = solver_name + " status " + std::string(to_string(r.status)) + " (" +
-                    r.message + ")";
-      return BounceStatus::kSolverFailed;
-    }
-    // A solver may relax bounds by ~1e-8: clamp so that the folded limits hold exactly.
-    working.y = r.x.cwiseMax(problem.lower()).cwiseMin(problem.upper());
-    const Eigen::VectorXd g = problem.screened_clearances(working.y);
-    settled = true;
-    for (Eigen::Index k = 0; k < g.size(); ++k)
-      if (!working.in_set[static_cast<size_t>(k)] && g[k] < required) settled = false;
-    if (!settled) working.add_within(g, band);
-  }
-  out.record.status = out.solver_status;
-  out.record.constraints = static_cast<int>(working.rows.size());
-  out.constraints_working = static_cast<int>(working.rows.size());
-  if (!settled) {
-    out.message = "the working set of clearance constraints did not settle in " +
-                  std::to_string(spec.max_working_rounds) + " solver runs";
-    return BounceStatus::kSolverFailed;
-  }
-  out.y = working.y;
-  return BounceStatus::kOk;
-}
-
-}  // namespace
-
-BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& clearances,
-                                  const Phase& direct, const BounceSpec& spec,
-                                  const SolverOptions& options) {
-  const auto started = std::chrono::steady_clock::now();
-  const auto finish = [&](BounceResult& r, BounceStatus status) -> BounceResult& {
-    r.status = status;
-    r.total_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
-            .count();
-    return r;
-  };
-  BounceResult out;
-  out.theta_b = direct.start_position();
-  out.record.name = "bounce posture";
-  out.record.phase = "transport";
-  BounceSpec current = spec;
-  const double required = spec.constraint_floor;  // what the answer must honour
-  current.constraint_floor = required + options.constraint_tolerance;
-  BouncePostureProblem problem(kin, clearances, direct, current);
-  out.constraints_before = problem.candidate_constraints();
-  out.constraints_after = static_cast<int>(problem.screened().size());
-  out.record.variables = problem.num_variables();
-  out.message = problem.setup_message();
-  switch (problem.setup()) {
-    case BounceSetup::kOk:
-      out.message.clear();
-      break;
-    case BounceSetup::kDirectOutOfLimits:
-      return finish(out, BounceStatus::kDirectOutOfLimits);
-    case BounceSetup::kLimitsInfeasible:
-      return finish(out, BounceStatus::kLimitsInfeasible);
-    case BounceSetup::kClearanceInfeasible:
-      return finish(out, BounceStatus::kInfeasible);
-  }
-
-  // The least-cost point, if it clears every screened pair, is the optimum: no solver. Else
-  // the working set starts with the screened pairs within the band there and at the start,
-  // and grows by the pairs within the band wherever a solve leaves some pair short.
-  WorkingSet working;
-  working.y = problem.least_cost();
-  const Eigen::VectorXd g = problem.screened_clearances(working.y);
-  working.in_set.assign(static_cast<size_t>(g.size()), false);
-  const double band = current.constraint_floor + spec.working_band;
-  if (g.size() == 0 || g.minCoeff() >= required) {
-    out.solver_status = SolveStatus::kSolved;
-    out.record.status = SolveStatus::kSolved;
-    out.record.backend = options.backend;  // the one that would have run
-    out.y = working.y;
-    out.theta_b = problem.bounce_posture(working.y);
-    problem.new_point(working.y);
-    out.record.objective = problem.objective();
-    if (!recheck(problem, kin, clearances, out.theta_b, required, out))
-      return finish(out, BounceStatus::kRecheckFailed);
-    return finish(out, BounceStatus::kOk);
-  }
-  working.add_within(g, band);
-  working.y = problem.start();
-  working.add_within(problem.screened_clearances(working.y), band);
-
-  // IPOPT: one run of working-set rounds. Dense: one per start (IPOPT only if none succeeds),
-  // unless the caller fixed the dense start itself.
-  std::vector<SolverOptions> starts;
-  if (options.backend == SolverBackend::kDense && options.dense_mu_init <= 0.0 &&
-      options.dense_elastic_init <= 0.0) {
-    for (const DenseStart& d : kDenseStarts) {
-      SolverOptions o = options;
-      o.dense_mu_init = d.mu_init;
-      o.dense_elastic_init = d.elastic_init;
-      o.ipopt_fallback = false;
-      starts.push_back(o);
-    }
-  } else {
-    starts.push_back(options);
-  }
-  BounceResult best;
-  bool found = false, any = false;
-  NlpRecord totals;
-  int solves = 0;
-  std::vector<std::string> derivative_errors;
-  const auto attempt = [&](const SolverOptions& solver) {
-    BounceResult r = out;
-    const BounceStatus status = solve_rounds(problem, solver, spec, required, band, working, r);
-    solves += r.solves;
-    totals.iterations += r.record.iterations;
-    totals.solve_ms += r.record.solve_ms;
-    totals.fallbacks += r.record.fallbacks;
-    derivative_errors.insert(derivative_errors.end(), r.derivative_errors.begin(),
-                             r.derivative_errors.end());
-    if (status == BounceStatus::kOk) {
-      r.theta_b = problem.bounce_posture(r.y);
-      problem.new_point(r.y);
-      r.record.objective = problem.objective();
-      r.status = recheck(problem, kin, clearances, r.theta_b, required, r)
-                     ? BounceStatus::kOk
-                     : BounceStatus::kRecheckFailed;
-    } else {
-      r.status = status;
-    }
-    const bool better = r.status == BounceStatus::kOk &&
-                        (!found || r.record.objective < best.record.objective);
-    if (better || !any) best = std::move(r);
-    found = found || better;
-    any = true;
-  };
-  for (const SolverOptions& solver : starts) attempt(solver);
-  if (!found && starts.size() > 1 && options.ipopt_fallback) {
-    SolverOptions ipopt = options;
-    ipopt.backend = SolverBackend::kIpopt;
-    attempt(ipopt);
-    ++totals.fallbacks;
-  }
-  totals.name = best.record.name;
-  totals.phase = best.record.phase;
-  totals.variables = best.record.variables;
-  totals.status = best.record.status;
-  totals.backend = best.record.backend;
-  totals.max_violation = best.record.max_violation;
-  totals.constraints = best.record.constraints;
-  totals.objective = best.record.objective;
-  best.record = totals;
-  best.solves = solves;
-  best.derivative_errors = std::move(derivative_errors);
-  return finish(best, best.status);
-}
-
-bool direct_movement_collides(const Kinematics& kin, const ClearanceSet& clearances,
-                              const Phase& direct, int steps, int factor, PhaseCheck* check) {
-  // Clearances only: the joint limits of the direct movement are not the bounce's business.
-  const Eigen::VectorXd unbounded = Eigen::VectorXd::Constant(direct.dof(), kInf);
-  const PhaseCheck c = check_phase(direct, steps, factor, kin, clearances, -unbounded, unbounded);
-  if (check != nullptr) *check = c;
-  return c.min_clearance < 0.0;
 }
 
 }  // namespace hump
