@@ -85,7 +85,9 @@ class DenseInteriorPoint {
   double primal_step_length(double tau) const;
   void reset_rows(const Vec& c, double mu, Vec& s, Vec& t) const;
   void clamp_row_duals(double mu);
-  double merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, double mu);
+  double merit(double f, const Vec& s, const Vec& t, const Vec& c_eq, const Vec& x,
+               double mu) const;
+  double trial_merit(double f, const Vec& c, const Vec& c_eq, const Vec& x, double mu);
   void update_hessian(const Vec& step_x);
   std::vector<std::string> check_derivatives();
   void log(int iteration, double mu, double error, double alpha) const;
@@ -113,7 +115,7 @@ class DenseInteriorPoint {
   Mat w_, k_, k_reg_, sigma_a_, kkt_;
   Vec sigma_rp_, c_soc_, c_eq_soc_;
   Vec r_d_, r_p_, rhs_, dx_, a_dx_, dz_, dy_, dvl_, dvu_, sigma_, kkt_rhs_, kkt_sol_;
-  Vec xt_, st_, tt_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_;
+  Vec xt_, st_, tt_, gt_, ct_, c_eq_t_, grad_old_, lagrangian_step_, step_x_;
   Mat a_old_, a_eq_old_;
   Vec dist_l_, dist_u_;
   Eigen::LLT<Mat> llt_;
@@ -195,7 +197,7 @@ void DenseInteriorPoint::setup() {
   kkt_rhs_.resize(n_ + me_);
   kkt_sol_.resize(n_ + me_);
   for (Vec* v : {&r_d_, &rhs_, &dx_, &dvl_, &dvu_, &xt_, &grad_old_, &lagrangian_step_,
-                 &dist_l_, &dist_u_})
+                 &step_x_, &dist_l_, &dist_u_})
     v->resize(n_);
   bfgs_ws_.resize(n_);
   bfgs_r_.resize(n_);
@@ -370,15 +372,22 @@ void DenseInteriorPoint::clamp_row_duals(double mu) {
 
 // The merit at x: f, the rows' barrier-penalty at their reset s and t, the bounds' barrier and
 // the equalities' ℓ1 penalty.
-double DenseInteriorPoint::merit(double f, const Vec& c, const Vec& c_eq, const Vec& x,
-                                 double mu) {
-  reset_rows(c, mu, st_, tt_);
+double DenseInteriorPoint::merit(double f, const Vec& s, const Vec& t, const Vec& c_eq,
+                                 const Vec& x, double mu) const {
   double rows = 0.0;
-  for (int j = 0; j < mi_; ++j) rows += nu_ * tt_[j] - mu * (std::log(st_[j]) + std::log(tt_[j]));
+  for (int j = 0; j < mi_; ++j) rows += nu_ * t[j] - mu * (std::log(s[j]) + std::log(t[j]));
   double barrier = 0.0;
   for (int k : lower_) barrier += std::log(x[k] - xl_[k]);
   for (int k : upper_) barrier += std::log(xu_[k] - x[k]);
   return f + rows - mu * barrier + penalty_ * c_eq.lpNorm<1>();
+}
+
+// The merit at a trial point, its rows reset into st_, tt_ (kept: if the point is accepted,
+// they are the iterate's s and t).
+double DenseInteriorPoint::trial_merit(double f, const Vec& c, const Vec& c_eq, const Vec& x,
+                                       double mu) {
+  reset_rows(c, mu, st_, tt_);
+  return merit(f, st_, tt_, c_eq, x, mu);
 }
 
 // Limited-memory damped BFGS (Powell) on the Lagrangian's x-gradient, as IPOPT's L-BFGS: W is
@@ -663,7 +672,7 @@ SolveResult DenseInteriorPoint::run() {
     if (penalty_ > kMaxPenalty)
       return finish(SolveStatus::kInfeasible, "converging to a point that violates the equality constraints");
     const double slope = slope_barrier - penalty_ * theta;
-    const double phi0 = merit(f_, c_, c_eq_, x_, mu);
+    const double phi0 = merit(f_, s_, t_, c_eq_, x_, mu);  // s, t are reset for c at this μ
 
     double f_trial = 0.0, phi_trial = 0.0;
     bool accepted = false;
@@ -673,7 +682,7 @@ SolveResult DenseInteriorPoint::run() {
       xt_ = x_ + a * dx_;
       if (!evaluate_values(xt_, f_trial, gt_)) return false;
       build_rows(gt_, ct_, c_eq_t_);
-      phi_trial = merit(f_trial, ct_, c_eq_t_, xt_, mu);
+      phi_trial = trial_merit(f_trial, ct_, c_eq_t_, xt_, mu);
       return phi_trial <= phi0 + kArmijo * reference * slope;
     };
     accepted = try_point(alpha, alpha);
@@ -722,13 +731,14 @@ SolveResult DenseInteriorPoint::run() {
     grad_old_ = grad_;
     a_old_ = a_;
     a_eq_old_ = a_eq_;
-    const Vec step_x = xt_ - x_;
-    x_ = xt_;
+    step_x_ = xt_ - x_;
+    x_.swap(xt_);
     f_ = f_trial;
-    g_ = gt_;
-    c_ = ct_;
-    c_eq_ = c_eq_t_;
-    reset_rows(c_, mu, s_, t_);
+    g_.swap(gt_);
+    c_.swap(ct_);
+    c_eq_.swap(c_eq_t_);
+    s_.swap(st_);  // the accepted trial was the last one reset
+    t_.swap(tt_);
     evaluate_derivatives();
     if (!grad_.allFinite() || !jac_.allFinite())
       return finish(SolveStatus::kNumericalError, "non-finite derivatives");
@@ -737,7 +747,7 @@ SolveResult DenseInteriorPoint::run() {
     vu_ += alpha_d * dvu_;
     y_ += alpha * dy_;
     clamp_row_duals(mu);
-    update_hessian(step_x);
+    update_hessian(step_x_);
   }
 }
 
