@@ -226,8 +226,9 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   // IPOPT: one run of working-set rounds. Dense: one per start (IPOPT only if none succeeds),
   // unless the caller fixed the dense start itself.
   std::vector<SolverOptions> starts;
-  if (options.backend == SolverBackend::kDense && options.dense_mu_init <= 0.0 &&
-      options.dense_elastic_init <= 0.0) {
+  const bool dense_starts = options.backend == SolverBackend::kDense &&
+                            options.dense_mu_init <= 0.0 && options.dense_elastic_init <= 0.0;
+  if (dense_starts) {
     for (const DenseStart& d : kDenseStarts) {
       SolverOptions o = options;
       o.dense_mu_init = d.mu_init;
@@ -238,18 +239,19 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   } else {
     starts.push_back(options);
   }
+  // The answer is the best attempt's; the cost (solves, iterations, time) is every attempt's.
   BounceResult best;
   bool found = false, any = false;
-  NlpRecord totals;
-  int solves = 0;
+  int solves = 0, iterations = 0, fallbacks = 0;
+  double solve_ms = 0.0;
   std::vector<std::string> derivative_errors;
   const auto attempt = [&](const SolverOptions& solver) {
     BounceResult r = out;
     const BounceStatus status = solve_rounds(problem, solver, spec, required, band, working, r);
     solves += r.solves;
-    totals.iterations += r.record.iterations;
-    totals.solve_ms += r.record.solve_ms;
-    totals.fallbacks += r.record.fallbacks;
+    iterations += r.record.iterations;
+    solve_ms += r.record.solve_ms;
+    fallbacks += r.record.fallbacks;
     derivative_errors.insert(derivative_errors.end(), r.derivative_errors.begin(),
                              r.derivative_errors.end());
     if (status == BounceStatus::kOk) {
@@ -269,21 +271,15 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
     any = true;
   };
   for (const SolverOptions& solver : starts) attempt(solver);
-  if (!found && starts.size() > 1 && options.ipopt_fallback) {
+  if (!found && dense_starts && options.ipopt_fallback) {
     SolverOptions ipopt = options;
     ipopt.backend = SolverBackend::kIpopt;
     attempt(ipopt);
-    ++totals.fallbacks;
+    ++fallbacks;
   }
-  totals.name = best.record.name;
-  totals.phase = best.record.phase;
-  totals.variables = best.record.variables;
-  totals.status = best.record.status;
-  totals.backend = best.record.backend;
-  totals.max_violation = best.record.max_violation;
-  totals.constraints = best.record.constraints;
-  totals.objective = best.record.objective;
-  best.record = totals;
+  best.record.iterations = iterations;
+  best.record.solve_ms = solve_ms;
+  best.record.fallbacks = fallbacks;
   best.solves = solves;
   best.derivative_errors = std::move(derivative_errors);
   return finish(best, best.status);

@@ -39,10 +39,10 @@ SolveResult solve(NlpProblem& problem, const SolverOptions& options,
                   const std::optional<WarmStart>& warm) {
   if (options.backend != SolverBackend::kDense) return solve_ipopt(problem, options, warm);
   SolveResult dense = solve_dense(problem, options, warm);
-  const auto final = [](const SolveResult& r) {
+  const auto settled = [](const SolveResult& r) {  // nothing another solver could change
     return succeeded(r.status) || r.status == SolveStatus::kProblemError;
   };
-  if (!final(dense) && options.dense_mu_init <= 0.0 && options.dense_elastic_init <= 0.0) {
+  if (!settled(dense) && options.dense_mu_init <= 0.0 && options.dense_elastic_init <= 0.0) {
     // A start-dependent failure (most often a local minimum of the violation): the second
     // start, a lower μ₀ and a stiff penalty, follows another path (docs/solver.md).
     SolverOptions second = options;
@@ -53,7 +53,7 @@ SolveResult solve(NlpProblem& problem, const SolverOptions& options,
     retry.iterations += dense.iterations;
     dense = std::move(retry);
   }
-  if (final(dense) || !options.ipopt_fallback) return dense;
+  if (settled(dense) || !options.ipopt_fallback) return dense;
   SolveResult reference = solve_ipopt(problem, options, warm);
   reference.fallback = true;
   reference.dense_status = dense.status;
