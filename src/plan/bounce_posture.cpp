@@ -66,7 +66,6 @@ double point_displacement_bound(const KinematicsData& data, const std::vector<Ch
   return moved;
 }
 
-
 std::string joint_label(int k) { return "joint " + std::to_string(k + 1); }
 
 void require_size(const char* what, const Eigen::VectorXd& v, int n) {
@@ -184,6 +183,15 @@ BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const Clearanc
     tau_.push_back(tau);
     shape_.push_back(back_and_forth_shape(tau, spec_.t_b).s);
   }
+  double peak = 0.0;
+  for (double v : shape_) peak = std::max(peak, std::abs(v));
+  // The full repair margin wherever the back-and-forth term is at least a quarter of its
+  // peak, tapering to 0 at the ends, where it vanishes and no θ_b moves the composite.
+  for (double v : shape_)
+    floor_.push_back(peak > 0.0 ? spec_.constraint_floor * std::min(1.0, 4.0 * std::abs(v) / peak)
+                                : 0.0);
+  if (!(spec_.floor_slack >= 0.0))
+    throw std::invalid_argument("BouncePostureProblem: floor_slack must be ≥ 0");
 
   fold_limits();
   map_bounds();
@@ -365,7 +373,7 @@ void BouncePostureProblem::screen() {
           pair_clearance(clearances_, k, sphere_center(data, clearances_.spheres()[p.sphere]));
       direct_g_(j, k) = g;
       const double D = displacement_(j, p.sphere);
-      const double required = spec_.constraint_floor;
+      const double required = floor_[j] + spec_.floor_slack;
       if (g + D < required && setup_ == BounceSetup::kOk) {
         setup_ = BounceSetup::kClearanceInfeasible;
         why << "no collision-free bounce posture: " << clearances_.pair_name(k)
@@ -461,6 +469,13 @@ Eigen::VectorXd BouncePostureProblem::screened_clearances(const Eigen::VectorXd&
   return g;
 }
 
+Eigen::VectorXd BouncePostureProblem::screened_excess(const Eigen::VectorXd& y) const {
+  Eigen::VectorXd g = screened_clearances(y);
+  for (size_t r = 0; r < screened_.size(); ++r)
+    g[static_cast<Eigen::Index>(r)] -= floor_[screened_[r].sample];
+  return g;
+}
+
 // ---------------------------------------------------------------------------------------------
 // NLP callbacks.
 
@@ -470,7 +485,8 @@ void BouncePostureProblem::bounds(Eigen::Ref<Eigen::VectorXd> x_lower,
                                   Eigen::Ref<Eigen::VectorXd> g_upper) const {
   x_lower = y_lo_;
   x_upper = y_hi_;
-  g_lower.setConstant(spec_.constraint_floor);
+  for (Eigen::Index r = 0; r < g_lower.size(); ++r)
+    g_lower[r] = floor_[working(static_cast<int>(r)).sample] + spec_.floor_slack;
   g_upper.setConstant(kNlpInfinity);
 }
 

@@ -50,12 +50,16 @@ const char* to_string(BounceStatus status) {
 
 namespace {
 
-// Every active pair at every interior sample of `problem` at θ_b against `required`, and the joint
-// limits at every sample: the smallest clearance and where; false with a reason if short.
+// Every active pair at every interior sample of `problem` at θ_b against the sample's floor,
+// and the joint limits at every sample: the smallest clearance and where; false with a reason
+// if short.
 bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const ClearanceSet& set,
-             const Eigen::VectorXd& theta_b, double required, BounceResult& out) {
+             const Eigen::VectorXd& theta_b, BounceResult& out) {
   KinematicsData data = kin.make_data();
   out.min_clearance = kInf;
+  double worst_excess = kInf;  // g − floor at the worst (sample, pair)
+  std::string worst_pair;
+  int worst_sample = 0;
   std::ostringstream why;
   for (int j = 0; j < problem.samples(); ++j) {
     const Eigen::VectorXd q = problem.composite(j, theta_b);
@@ -75,12 +79,18 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
         out.min_clearance_pair = set.pair_name(k);
         out.min_clearance_tau = problem.tau(j);
       }
+      if (g - problem.floor(j) < worst_excess) {
+        worst_excess = g - problem.floor(j);
+        worst_pair = set.pair_name(k);
+        worst_sample = j;
+      }
     }
   }
-  if (out.min_clearance < required && why.tellp() == 0)
-    why << "clearance " << out.min_clearance_pair << " is " << out.min_clearance
-        << " m at τ = " << out.min_clearance_tau << " at the solver's bounce posture, below the "
-        << required << " m required";
+  if (worst_excess < 0.0 && why.tellp() == 0)
+    why << "clearance " << worst_pair << " is " << worst_excess + problem.floor(worst_sample)
+        << " m at τ = " << problem.tau(worst_sample)
+        << " at the solver's bounce posture, below the " << problem.floor(worst_sample)
+        << " m required";
   if (why.tellp() == 0) return true;
   out.message = why.str();
   return false;
@@ -105,9 +115,10 @@ struct WorkingSet {
 // screened pair outside it is short at the answer. Every solve starts near its answer: the
 // least-cost point's working set from the start posture, then the previous round's answer.
 // Fills out's solver record; kOk leaves the answer in out.y.
+// `band` applies to the excess over each sample's floor (screened_excess).
 BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& solver,
-                          const BounceSpec& spec, double required, double band,
-                          WorkingSet working, BounceResult& out) {
+                          const BounceSpec& spec, double band, WorkingSet working,
+                          BounceResult& out) {
   out.solver_status = SolveStatus::kSolved;  // until the solver says otherwise
   bool settled = false;
   for (int round = 0; !settled && round < std::max(1, spec.max_working_rounds); ++round) {
@@ -117,7 +128,8 @@ BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& so
     // it there (from the start's μ₀ the toy move's repair wandered through 7 rounds, 440 ms).
     SolverOptions o = solver;
     if (round > 0 && o.backend == SolverBackend::kDense)
-      o.dense_mu_init = std::min(o.dense_mu_init > 0.0 ? o.dense_mu_init : o.mu_init, kLaterRoundMu);
+      o.dense_mu_init =
+          std::min(o.dense_mu_init > 0.0 ? o.dense_mu_init : o.mu_init, kLaterRoundMu);
     const SolveResult r = solve(problem, o);
     ++out.solves;
     out.solver_status = r.status;
@@ -138,17 +150,17 @@ BounceStatus solve_rounds(BouncePostureProblem& problem, const SolverOptions& so
                       " found the problem locally infeasible (" + r.message + ")";
         return BounceStatus::kInfeasible;
       }
-      out.message = solver_name + " status " + std::string(to_string(r.status)) + " (" +
-                    r.message + ")";
+      out.message =
+          solver_name + " status " + std::string(to_string(r.status)) + " (" + r.message + ")";
       return BounceStatus::kSolverFailed;
     }
     // A solver may relax bounds by ~1e-8: clamp so that the folded limits hold exactly.
     working.y = r.x.cwiseMax(problem.lower()).cwiseMin(problem.upper());
-    const Eigen::VectorXd g = problem.screened_clearances(working.y);
+    const Eigen::VectorXd excess = problem.screened_excess(working.y);
     settled = true;
-    for (Eigen::Index k = 0; k < g.size(); ++k)
-      if (!working.in_set[static_cast<size_t>(k)] && g[k] < required) settled = false;
-    if (!settled) working.add_within(g, band);
+    for (Eigen::Index k = 0; k < excess.size(); ++k)
+      if (!working.in_set[static_cast<size_t>(k)] && excess[k] < 0.0) settled = false;
+    if (!settled) working.add_within(excess, band);
   }
   out.record.status = out.solver_status;
   out.record.constraints = static_cast<int>(working.rows.size());
@@ -180,8 +192,7 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   out.record.name = "bounce posture";
   out.record.phase = "transport";
   BounceSpec current = spec;
-  const double required = spec.constraint_floor;  // what the answer must honour
-  current.constraint_floor = required + options.constraint_tolerance;
+  current.floor_slack = options.constraint_tolerance;
   BouncePostureProblem problem(kin, clearances, direct, current);
   out.constraints_before = problem.candidate_constraints();
   out.constraints_after = static_cast<int>(problem.screened().size());
@@ -204,10 +215,10 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   // and grows by the pairs within the band wherever a solve leaves some pair short.
   WorkingSet working;
   working.y = problem.least_cost();
-  const Eigen::VectorXd g = problem.screened_clearances(working.y);
-  working.in_set.assign(static_cast<size_t>(g.size()), false);
-  const double band = current.constraint_floor + spec.working_band;
-  if (g.size() == 0 || g.minCoeff() >= required) {
+  const Eigen::VectorXd excess = problem.screened_excess(working.y);
+  working.in_set.assign(static_cast<size_t>(excess.size()), false);
+  const double band = current.floor_slack + spec.working_band;
+  if (excess.size() == 0 || excess.minCoeff() >= 0.0) {
     out.solver_status = SolveStatus::kSolved;
     out.record.status = SolveStatus::kSolved;
     out.record.backend = options.backend;  // the one that would have run
@@ -215,13 +226,13 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
     out.theta_b = problem.bounce_posture(working.y);
     problem.new_point(working.y);
     out.record.objective = problem.objective();
-    if (!recheck(problem, kin, clearances, out.theta_b, required, out))
+    if (!recheck(problem, kin, clearances, out.theta_b, out))
       return finish(out, BounceStatus::kRecheckFailed);
     return finish(out, BounceStatus::kOk);
   }
-  working.add_within(g, band);
+  working.add_within(excess, band);
   working.y = problem.start();
-  working.add_within(problem.screened_clearances(working.y), band);
+  working.add_within(problem.screened_excess(working.y), band);
 
   // IPOPT: one run of working-set rounds. Dense: one per start (IPOPT only if none succeeds),
   // unless the caller fixed the dense start itself.
@@ -247,7 +258,7 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   std::vector<std::string> derivative_errors;
   const auto attempt = [&](const SolverOptions& solver) {
     BounceResult r = out;
-    const BounceStatus status = solve_rounds(problem, solver, spec, required, band, working, r);
+    const BounceStatus status = solve_rounds(problem, solver, spec, band, working, r);
     solves += r.solves;
     iterations += r.record.iterations;
     solve_ms += r.record.solve_ms;
@@ -258,14 +269,13 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
       r.theta_b = problem.bounce_posture(r.y);
       problem.new_point(r.y);
       r.record.objective = problem.objective();
-      r.status = recheck(problem, kin, clearances, r.theta_b, required, r)
-                     ? BounceStatus::kOk
-                     : BounceStatus::kRecheckFailed;
+      r.status = recheck(problem, kin, clearances, r.theta_b, r) ? BounceStatus::kOk
+                                                                 : BounceStatus::kRecheckFailed;
     } else {
       r.status = status;
     }
-    const bool better = r.status == BounceStatus::kOk &&
-                        (!found || r.record.objective < best.record.objective);
+    const bool better =
+        r.status == BounceStatus::kOk && (!found || r.record.objective < best.record.objective);
     if (better || !any) best = std::move(r);
     found = found || better;
     any = true;

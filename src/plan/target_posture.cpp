@@ -20,8 +20,8 @@ constexpr double kCheckSlack = 1e-6;
 constexpr double kScreenDistance = 0.05;
 constexpr int kMaxRounds = 8;
 
-Eigen::Isometry3d translated(const Eigen::Isometry3d& X_WT, const LinearMotion& motion,
-                             double sign, const char* what) {
+Eigen::Isometry3d translated(const Eigen::Isometry3d& X_WT, const LinearMotion& motion, double sign,
+                             const char* what) {
   const double norm = motion.direction_T.norm();
   if (!(norm > 0.0) || !std::isfinite(norm))
     throw std::invalid_argument(std::string(what) + ": direction must be a non-zero vector");
@@ -75,8 +75,7 @@ Eigen::Isometry3d palm_pose_for_target(const Eigen::Isometry3d& X_WT, double pal
   return X_WP;
 }
 
-Eigen::Isometry3d approach_start_pose(const Eigen::Isometry3d& X_WT,
-                                      const LinearMotion& approach) {
+Eigen::Isometry3d approach_start_pose(const Eigen::Isometry3d& X_WT, const LinearMotion& approach) {
   return translated(X_WT, approach, -1.0, "approach_start_pose");
 }
 
@@ -135,8 +134,9 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
         case ObstacleKind::kTarget:
           // The hand closes on the target: its palm and fingers may come near (the grip keeps
           // them off, hand_posture.hpp) but not into it; the rest of the arm keeps ζ.
-          set.add_pair({s, o, !held && on_hand[s] && spec.grasping_target ? 0.0
-                                                                          : settings.target_clearance});
+          set.add_pair(
+              {s, o,
+               !held && on_hand[s] && spec.grasping_target ? 0.0 : settings.target_clearance});
           break;
       }
     }
@@ -164,8 +164,11 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
                                            const Eigen::VectorXd& hand,
                                            const Eigen::Isometry3d& X_WP, ClearanceSet clearances,
                                            const PlannerSettings& settings)
-    : kin_(robot), data_(kin_.make_data()), clearances_(std::move(clearances)),
-      n_(robot.arm_dof()), X_WP_(X_WP) {
+    : kin_(robot),
+      data_(kin_.make_data()),
+      clearances_(std::move(clearances)),
+      n_(robot.arm_dof()),
+      X_WP_(X_WP) {
   const int dof = robot.dof();
   if (start.size() != dof)
     throw std::invalid_argument("TargetPostureProblem: start posture has " +
@@ -176,8 +179,9 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
                                 std::to_string(hand.size()) + " values, expected " +
                                 std::to_string(RobotModel::kHandJoints));
   if (!(settings.position_tolerance > 0.0) || !(settings.orientation_tolerance > 0.0))
-    throw std::invalid_argument("TargetPostureProblem: position and orientation tolerances must "
-                                "be > 0");
+    throw std::invalid_argument(
+        "TargetPostureProblem: position and orientation tolerances must "
+        "be > 0");
   if (!(settings.limit_margin >= 0.0))
     throw std::invalid_argument("TargetPostureProblem: limit_margin must be ≥ 0");
   const Eigen::Index lambda_size = settings.lambda.size();
@@ -188,8 +192,8 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
   lambda_ = lambda_size == 0 ? Eigen::VectorXd::Ones(n_) : settings.lambda.head(n_).eval();
   for (int k = 0; k < n_; ++k)
     if (!(lambda_[k] >= 0.0))
-      throw std::invalid_argument("TargetPostureProblem: lambda[" + std::to_string(k) + "] = " +
-                                  std::to_string(lambda_[k]) + " must be ≥ 0");
+      throw std::invalid_argument("TargetPostureProblem: lambda[" + std::to_string(k) +
+                                  "] = " + std::to_string(lambda_[k]) + " must be ≥ 0");
   lower_ = robot.q_min.head(n_).array() + settings.limit_margin;
   upper_ = robot.q_max.head(n_).array() - settings.limit_margin;
   for (int k = 0; k < n_; ++k)
@@ -337,8 +341,7 @@ TargetPostureCheck TargetPostureProblem::check(const Eigen::VectorXd& x) const {
     c.min_clearance = g.minCoeff(&k);
     c.min_clearance_pair = static_cast<int>(k);
   }
-  c.limit_violation =
-      std::max({0.0, (lower_ - x).maxCoeff(), (x - upper_).maxCoeff()});
+  c.limit_violation = std::max({0.0, (lower_ - x).maxCoeff(), (x - upper_).maxCoeff()});
   return c;
 }
 
@@ -346,10 +349,14 @@ TargetPostureCheck TargetPostureProblem::check(const Eigen::VectorXd& x) const {
 
 const char* to_string(TargetPostureStatus status) {
   switch (status) {
-    case TargetPostureStatus::kOk: return "ok";
-    case TargetPostureStatus::kUnreachable: return "unreachable";
-    case TargetPostureStatus::kCollision: return "collision";
-    case TargetPostureStatus::kSolverFailure: return "solver failure";
+    case TargetPostureStatus::kOk:
+      return "ok";
+    case TargetPostureStatus::kUnreachable:
+      return "unreachable";
+    case TargetPostureStatus::kCollision:
+      return "collision";
+    case TargetPostureStatus::kSolverFailure:
+      return "solver failure";
   }
   return "unknown";
 }
@@ -358,8 +365,7 @@ double arm_reach(const RobotModel& robot) {
   // Frame i's origin sits √(a_i² + d_i²) from frame i−1's, whatever the joint angles; the
   // shoulder is frame 1's origin.
   double reach = 0.0;
-  for (int i = 1; i < robot.arm_dof(); ++i)
-    reach += std::hypot(robot.arm[i].a, robot.arm[i].d);
+  for (int i = 1; i < robot.arm_dof(); ++i) reach += std::hypot(robot.arm[i].a, robot.arm[i].d);
   return reach;
 }
 
@@ -375,8 +381,8 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                             settings);
   if (request.initial_arm && request.initial_arm->size() != robot.arm_dof())
     throw std::invalid_argument("solve_target_posture: initial_arm has " +
-                                std::to_string(request.initial_arm->size()) +
-                                " values, expected " + std::to_string(robot.arm_dof()));
+                                std::to_string(request.initial_arm->size()) + " values, expected " +
+                                std::to_string(robot.arm_dof()));
   const Eigen::VectorXd initial = full.clamp_to_bounds(
       request.initial_arm ? *request.initial_arm : request.start.head(robot.arm_dof()).eval());
 
@@ -439,52 +445,59 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     if (all.size() == 0) return true;
     const Eigen::VectorXd g = pair_values(x);
     for (int k = 0; k < all.size(); ++k)
-      if (!active[static_cast<size_t>(k)] &&
-          g[k] < settings.target_clearance_margin - kCheckSlack)
+      if (!active[static_cast<size_t>(k)] && g[k] < settings.target_clearance_margin - kCheckSlack)
         return false;
     return true;
   };
-  add_near_pairs(initial);
-
-  for (int round = 0; round < kMaxRounds; ++round) {
-    ClearanceSet subset(all.spheres(), all.obstacles());
-    for (int k = 0; k < all.size(); ++k)
-      if (active[static_cast<size_t>(k)]) subset.add_pair(all.pairs()[static_cast<size_t>(k)]);
-    TargetPostureProblem problem(robot, request.start, request.hand, request.X_WP,
-                                 std::move(subset), settings);
-    problem.set_initial_arm(initial);
-    result.solve = solve(problem, settings.target_solver);
-    const SolveResult& solve = result.solve;
-    ++result.rounds;
-    result.active_pairs = problem.clearances().size();
-    result.record.status = solve.status;
-    result.record.iterations += solve.iterations;
-    result.record.objective = solve.objective;
-    result.record.max_violation = solve.max_violation;
-    result.record.solve_ms += solve.solve_ms;
-    result.record.backend = solve.backend;
-    result.record.fallbacks += solve.fallback ? 1 : 0;
-    if (solve.status == SolveStatus::kProblemError || solve.status == SolveStatus::kSolverError ||
-        solve.x.size() != full.num_variables())
-      return finish(TargetPostureStatus::kSolverFailure,
-                    "solver status " + std::string(to_string(solve.status)) + ": " +
-                        solve.message);
-    // Never trust the solver's word alone: re-check pose, limits and every pair at its x.
-    const Eigen::VectorXd x = full.clamp_to_bounds(solve.x);
-    result.check = full.check(x);
-    if (!succeeded(solve.status) || !pose_holds(result.check, settings)) break;
-    // A pair left out of the solve must keep the margin too (the answer may have moved near
-    // it; without this the 1 mm margin held only for the pairs near the start posture).
-    if (clearances_hold(result.check) && left_out_keep_margin(x)) {
-      result.posture = full.posture(x);
-      return finish(TargetPostureStatus::kOk, {});
+  std::string solver_error;  // set when a solve ended in a problem or solver error
+  // The constraint generation from initial arm joints x0: true when an answer passed the
+  // re-check (result.posture set). Pairs stay active across calls.
+  const auto solve_rounds = [&](const Eigen::VectorXd& x0) {
+    add_near_pairs(x0);
+    for (int round = 0; round < kMaxRounds; ++round) {
+      ClearanceSet subset(all.spheres(), all.obstacles());
+      for (int k = 0; k < all.size(); ++k)
+        if (active[static_cast<size_t>(k)]) subset.add_pair(all.pairs()[static_cast<size_t>(k)]);
+      TargetPostureProblem problem(robot, request.start, request.hand, request.X_WP,
+                                   std::move(subset), settings);
+      problem.set_initial_arm(x0);
+      result.solve = solve(problem, settings.target_solver);
+      const SolveResult& solve = result.solve;
+      ++result.rounds;
+      result.active_pairs = problem.clearances().size();
+      result.record.status = solve.status;
+      result.record.iterations += solve.iterations;
+      result.record.objective = solve.objective;
+      result.record.max_violation = solve.max_violation;
+      result.record.solve_ms += solve.solve_ms;
+      result.record.backend = solve.backend;
+      result.record.fallbacks += solve.fallback ? 1 : 0;
+      if (solve.status == SolveStatus::kProblemError || solve.status == SolveStatus::kSolverError ||
+          solve.x.size() != full.num_variables()) {
+        solver_error =
+            "solver status " + std::string(to_string(solve.status)) + ": " + solve.message;
+        return false;
+      }
+      // Never trust the solver's word alone: re-check pose, limits and every pair at its x.
+      const Eigen::VectorXd x = full.clamp_to_bounds(solve.x);
+      result.check = full.check(x);
+      if (!succeeded(solve.status) || !pose_holds(result.check, settings)) break;
+      // A pair left out of the solve must keep the margin too (the answer may have moved near
+      // it; without this the 1 mm margin held only for the pairs near the start posture).
+      if (clearances_hold(result.check) && left_out_keep_margin(x)) {
+        result.posture = full.posture(x);
+        return true;
+      }
+      if (add_near_pairs(x) == 0) break;  // a pair of the subset itself fails the re-check
     }
-    if (add_near_pairs(x) == 0) break;  // a pair of the subset itself fails the re-check
-  }
+    return false;
+  };
+  if (solve_rounds(initial)) return finish(TargetPostureStatus::kOk, {});
+  if (!solver_error.empty()) return finish(TargetPostureStatus::kSolverFailure, solver_error);
   const std::string main_failure =
       "solver status " + std::string(to_string(result.solve.status)) +
-      (succeeded(result.solve.status) ? " but the re-check failed" : "") + "; at its end: " +
-      describe(result.check, all);
+      (succeeded(result.solve.status) ? " but the re-check failed" : "") +
+      "; at its end: " + describe(result.check, all);
 
   // Diagnosis: can the pose be reached within the joint limits at all, clearances aside?
   TargetPostureProblem pose_only(robot, request.start, request.hand, request.X_WP,
@@ -495,8 +508,17 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
       succeeded(pose_solve.status) && pose_solve.x.size() == pose_only.num_variables() &&
       pose_holds(pose_only.check(pose_only.clamp_to_bounds(pose_solve.x)), settings);
   if (pose_reachable) {
+    // A local solve from the start may stall far from the pose behind an obstacle (T1O2TY's
+    // place transport: 283 mm off) where the posture that reaches the pose nearly clears it:
+    // the same problem again from that posture. The objective is unchanged (distance to θ₀).
+    const Eigen::VectorXd reaching = full.clamp_to_bounds(pose_solve.x);
+    const TargetPostureCheck first_check = result.check;
+    const SolveResult first_solve = result.solve;
+    if (solve_rounds(reaching)) return finish(TargetPostureStatus::kOk, {});
+    result.check = first_check;
+    result.solve = first_solve;
     // Name the obstacle in the way: the worst pair at the posture that reaches the pose.
-    const TargetPostureCheck blocked = full.check(full.clamp_to_bounds(pose_solve.x));
+    const TargetPostureCheck blocked = full.check(reaching);
     std::string culprit;
     if (blocked.min_clearance_pair >= 0)
       culprit = "; reaching it leaves " + all.pair_name(blocked.min_clearance_pair) + " at " +
@@ -511,9 +533,9 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                   "no posture within the joint limits reaches the pose (solver status " +
                       std::string(to_string(pose_solve.status)) + " without clearances; " +
                       main_failure + ")");
-  return finish(TargetPostureStatus::kSolverFailure,
-                main_failure + "; without clearances: solver status " +
-                    std::string(to_string(pose_solve.status)));
+  return finish(TargetPostureStatus::kSolverFailure, main_failure +
+                                                         "; without clearances: solver status " +
+                                                         std::string(to_string(pose_solve.status)));
 }
 
 }  // namespace hump

@@ -41,7 +41,8 @@ TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
   KinematicsData d = kin.make_data();
   std::mt19937 rng(test::property_seed(71));
   const int cases = test::property_cases(200);
-  const ClearanceSet cs = make_target_clearances(problem.robot, problem.scene, {}, problem.settings);
+  const ClearanceSet cs =
+      make_target_clearances(problem.robot, problem.scene, {}, problem.settings);
   int ok_ipopt = 0, ok_dense = 0, both = 0, worse = 0, better = 0;
   double ms_ipopt = 0.0, ms_dense = 0.0;
   for (int i = 0; i < cases; ++i) {
@@ -82,8 +83,7 @@ TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
   }
   std::cout << "target postures: ipopt " << ok_ipopt << ", dense " << ok_dense << " of " << cases
             << "; both " << both << ", dense worse " << worse << ", better " << better
-            << "; total ms ipopt " << ms_ipopt
-            << ", dense " << ms_dense << "\n";
+            << "; total ms ipopt " << ms_ipopt << ", dense " << ms_dense << "\n";
   // Two local solvers of a nonconvex problem land in different optima now and then; the rule
   // (as for bounce postures, bounce_agreement_test.cpp): dense worse in at most 5 % of the
   // cases both solve, and no more often than IPOPT is worse than dense. Measured at 500 cases
@@ -112,7 +112,8 @@ TEST(BackendAgreement, ExampleScenariosPlanAlikeWithBothBackends) {
         const JointState ea = ma.phases[p].trajectory.end_state();
         const JointState eb = mb.phases[p].trajectory.end_state();
         // Same target postures up to the solvers' tolerances (rad).
-        EXPECT_LT((ea.q - eb.q).cwiseAbs().maxCoeff(), 2e-2) << name << "/" << ma.name << "/" << ma.phases[p].name;
+        EXPECT_LT((ea.q - eb.q).cwiseAbs().maxCoeff(), 2e-2)
+            << name << "/" << ma.name << "/" << ma.phases[p].name;
         EXPECT_GE(mb.phases[p].min_clearance, 0.0);
       }
     }
@@ -139,8 +140,10 @@ TEST(BackendAgreementProperty, RandomMovesPastAnObstacle) {
     problem.scene.targets[0].X_WT = d.X_WF[kin.palm_frame()];
     // The post halfway between the home palm and the target, a little off the line.
     kin.forward(problem.start_posture, d);
-    const Eigen::Vector3d mid = 0.5 * (kin.point(d, kPalm) + problem.scene.targets[0].X_WT.translation());
-    problem.scene.objects.back().X_WO = Eigen::Isometry3d(Eigen::Translation3d(mid + Eigen::Vector3d(0, 0.0, -0.12)));
+    const Eigen::Vector3d mid =
+        0.5 * (kin.point(d, kPalm) + problem.scene.targets[0].X_WT.translation());
+    problem.scene.objects.back().X_WO =
+        Eigen::Isometry3d(Eigen::Translation3d(mid + Eigen::Vector3d(0, 0.0, -0.12)));
     Problem pa = problem, pb = problem, pc = problem;
     use_backend(pa.settings, SolverBackend::kIpopt);
     use_backend(pb.settings, SolverBackend::kDense);
@@ -155,14 +158,20 @@ TEST(BackendAgreementProperty, RandomMovesPastAnObstacle) {
     if (b.ok()) {
       const ClearanceSet cs = make_target_clearances(pb.robot, pb.scene, {}, pb.settings);
       for (const auto& ph : b.movements[0].phases) {
-        const PhaseCheck c = check_phase(ph.trajectory, ph.timing.steps, 40, kin, cs, pb.robot.q_min, pb.robot.q_max);
-        EXPECT_TRUE(c.ok) << "case " << i << ": " << c.reason;
+        const PhaseCheck c = check_phase(ph.trajectory, ph.timing.steps, 40, kin, cs,
+                                         pb.robot.q_min, pb.robot.q_max);
+        EXPECT_TRUE(c.ok) << "case " << i << ": " << ph.name << " T " << ph.trajectory.duration()
+                          << " bounce " << ph.bounce_used << ": " << c.reason;
       }
     } else {
       EXPECT_FALSE(b.movements[0].failure_reason.empty());
-      if (a.ok()) std::cout << "case " << i << ": dense failed, ipopt not: " << b.movements[0].failure_phase << " / " << b.movements[0].failure_nlp << ": " << b.movements[0].failure_reason << "\n";
+      if (a.ok())
+        std::cout << "case " << i << ": dense failed, ipopt not: " << b.movements[0].failure_phase
+                  << " / " << b.movements[0].failure_nlp << ": " << b.movements[0].failure_reason
+                  << "\n";
     }
-    if (a.ok() && b.ok() && a.movements[0].phases[0].bounce_used && b.movements[0].phases[0].bounce_used) {
+    if (a.ok() && b.ok() && a.movements[0].phases[0].bounce_used &&
+        b.movements[0].phases[0].bounce_used) {
       ++bounces;
       const auto last_bounce = [](const MovementResult& m) {
         double f = 0.0;
@@ -175,7 +184,8 @@ TEST(BackendAgreementProperty, RandomMovesPastAnObstacle) {
   }
   std::cout << "moves past a post: ipopt " << ok_ipopt << ", dense alone " << ok_dense
             << ", dense with fallback " << ok_fallback << " (" << fallbacks << " fallbacks) of "
-            << cases << "; both bounced " << bounces << ", dense bounce cost worse " << worse << "\n";
+            << cases << "; both bounced " << bounces << ", dense bounce cost worse " << worse
+            << "\n";
   // The default (dense with the IPOPT fallback) plans at least 95 % of what IPOPT plans; the
   // dense backend alone is reported (docs/performance.md), not asserted.
   EXPECT_GE(ok_fallback, ok_ipopt - std::max(1, ok_ipopt / 20));

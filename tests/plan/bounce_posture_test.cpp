@@ -509,5 +509,58 @@ TEST(BounceAros, AnUnavoidableBoxIsReportedAsAFailure) {
       << to_string(r.status);
 }
 
+// Regression: a repair margin (constraint_floor) asked uniformly was a certificate of
+// infeasibility, or a local one, wherever the direct movement ends close to an obstacle: near the
+// ends the back-and-forth term vanishes and no θ_b moves the composite (T1O2TY's place, random
+// moves past a post). The floor now tapers with the term: all of it wherever s is at least a
+// quarter of its peak, nothing at the ends. Here a ball stands just past the hand's end
+// position, the direct movement ending 1 mm beyond its clearance, and a 3 mm floor.
+TEST(BounceAros, TheRepairMarginTapersWhereTheBounceVanishes) {
+  Sweep sw;  // the box in the way mid-movement
+  KinematicsData d = sw.kin.make_data();
+  sw.kin.forward(sw.q_target, d);
+  Eigen::Vector3d centre = sw.kin.point(d, kPalm) + Eigen::Vector3d(0.0, -0.12, 0.0);
+  sw.scene.objects.push_back(make_object("stop", Sphere{0.03}, centre));
+  // Slide the ball along y until the nearest pair at the target posture is 1 mm clear.
+  double g_end = 0.0;
+  for (int i = 0; i < 20; ++i) {
+    const ClearanceSet set = sw.clearances();
+    Eigen::VectorXd g(set.size());
+    set.evaluate(d, g);
+    g_end = g.minCoeff();
+    if (std::abs(g_end - 0.001) < 1e-7) break;
+    centre.y() += g_end - 0.001;
+    sw.scene.objects.back().X_WO.translation() = centre;
+  }
+  ASSERT_NEAR(g_end, 0.001, 1e-7);
+  const ClearanceSet set = sw.clearances();
+  BounceSpec spec = sw.spec();
+  spec.constraint_floor = 0.003;
+  spec.substeps = 4;  // a repair's: samples close to the end, where the hand is all but there
+
+  const BouncePostureProblem problem(sw.kin, set, sw.direct(), spec);
+  ASSERT_EQ(problem.setup(), BounceSetup::kOk) << problem.setup_message();
+  const int last = problem.samples() - 1;
+  EXPECT_EQ(problem.floor(0), 0.0);
+  EXPECT_EQ(problem.floor(last), 0.0);
+  for (int j = 0; j <= last; ++j) {
+    const bool full = 4.0 * std::abs(problem.shape(j)) >= 1.0 - 1e-12;  // the peak s is ≤ 1
+    if (full) EXPECT_DOUBLE_EQ(problem.floor(j), 0.003) << "τ = " << problem.tau(j);
+    EXPECT_LE(problem.floor(j), 0.003);
+    EXPECT_GE(problem.floor(j), 0.0);
+  }
+
+  const BounceResult r = solve_bounce_posture(sw.kin, set, sw.direct(), spec, bounce_options());
+  ASSERT_TRUE(r) << to_string(r.status) << ": " << r.message;
+  // Independently of the re-check: every pair at every interior sample keeps its floor.
+  KinematicsData dj = sw.kin.make_data();
+  Eigen::VectorXd g(set.size());
+  for (int j = 1; j < last; ++j) {
+    sw.kin.forward(problem.composite(j, r.theta_b), dj);
+    set.evaluate(dj, g);
+    EXPECT_GE(g.minCoeff(), problem.floor(j) - 1e-9) << "τ = " << problem.tau(j);
+  }
+}
+
 }  // namespace
 }  // namespace hump

@@ -1,6 +1,8 @@
 // The planner end to end: the example scenarios plan, every phase is continuous with the next
 // (except at the deliberate stops), reaches its target, and passes an independent dense check;
 // failures say which movement, phase and NLP; random reachable targets (seeded).
+#include "hump/plan/planner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <random>
@@ -10,7 +12,6 @@
 #include "hump/io/result_json.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/phase_check.hpp"
-#include "hump/plan/planner.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/robot/aros.hpp"
 
@@ -61,7 +62,8 @@ TEST(Planner, ExampleScenariosPlanContinuouslyAndPassTheDenseCheck) {
       for (const auto& ph : m.phases) {
         EXPECT_GE(ph.min_clearance, 0.0) << name << "/" << m.name << "/" << ph.name;
         EXPECT_LE(ph.timing.peak_velocity.maxCoeff(), problem.robot.omega_max.maxCoeff() + 1e-12);
-        EXPECT_LE(ph.timing.peak_acceleration.maxCoeff(), problem.robot.alpha_max.maxCoeff() + 1e-12);
+        EXPECT_LE(ph.timing.peak_acceleration.maxCoeff(),
+                  problem.robot.alpha_max.maxCoeff() + 1e-12);
         // Samples are the closed form at t_i = iT/N.
         const int n = ph.samples.samples() - 1;
         EXPECT_EQ(n, ph.timing.steps);
@@ -80,7 +82,7 @@ TEST(Planner, MeasuresLeaveTheRetreatToTheNextMovement) {
   ASSERT_EQ(pick.phases.back().name, "retreat");
   const double retreat = pick.phases.back().trajectory.duration();
   EXPECT_NEAR(pick.measures_all_phases.duration - pick.measures.duration, retreat, 1e-9);
-  EXPECT_EQ(pick.measures.nmu, 1);  // transport + approach: one bell
+  EXPECT_EQ(pick.measures.nmu, 1);             // transport + approach: one bell
   EXPECT_GE(pick.measures_all_phases.nmu, 2);  // the retreat rises again after the grasp stop
 }
 
@@ -175,6 +177,29 @@ TEST(Planner, UnreachableTargetFailsWithMovementPhaseAndReason) {
   EXPECT_EQ(m.failure_phase, "transport");
   EXPECT_EQ(m.failure_nlp, "target posture");
   EXPECT_NE(m.failure_reason.find("unreachable"), std::string::npos) << m.failure_reason;
+}
+
+// Regression: T1O2TY/TN's place transport target (the bottle 100 mm above T1, the fingers
+// beside the tall obstacle at O2) was reported a collision: the solve from the pick's retreat
+// end stalled 283 mm off the pose behind the obstacle, although the posture that reaches the
+// pose without clearances is within 0.9 mm of them. The same problem solved again from that
+// posture finds it; the place then fails where every avoidance-off place does, on the direct
+// transport's collision with the obstacle.
+TEST(Planner, TargetPostureBehindAnObstacleIsFoundFromThePostureThatReachesThePose) {
+  const Problem problem = read_scenario_file(std::string(HUMP_SOURCE_DIR) +
+                                             "/examples/scenarios/obstacle_study/T1O2TN.yaml");
+  const Plan plan = plan_task(problem);
+  ASSERT_EQ(plan.movements.size(), 2u);
+  const MovementResult& place = plan.movements[1];
+  EXPECT_FALSE(place.ok);
+  EXPECT_EQ(place.failure_phase, "transport");
+  EXPECT_NE(place.failure_nlp, "target posture") << place.failure_reason;
+  EXPECT_NE(place.failure_reason.find("obstacle"), std::string::npos) << place.failure_reason;
+  const NlpRecord* target = nullptr;
+  for (const NlpRecord& r : place.nlps)
+    if (r.phase == "transport" && r.name == "target posture") target = &r;
+  ASSERT_NE(target, nullptr);
+  EXPECT_TRUE(succeeded(target->status)) << to_string(target->status);
 }
 
 }  // namespace

@@ -63,12 +63,18 @@ struct BounceSpec {
   /// Screening: a pair stays a constraint at a sample unless its clearance there provably
   /// exceeds this (m) for every θ_b within the bounds.
   double screening_margin = 1e-6;
-  /// Extra clearance (m) demanded of every pair beyond its own: the NLP asks
-  /// g ≥ constraint_floor (a repair margin for what happens between samples). Screening and
-  /// the infeasibility certificate use it too. solve_bounce_posture hands IPOPT
-  /// constraint_floor + SolverOptions::constraint_tolerance, so that IPOPT's allowed violation
-  /// still leaves g ≥ constraint_floor, and re-checks exactly that.
+  /// Extra clearance (m) demanded of every pair beyond its own, a repair margin for what
+  /// happens between samples: at sample j the NLP asks g ≥ constraint_floor·min(1,
+  /// 4|s_j|/max|s|) (BouncePostureProblem::floor): all of it wherever the back-and-forth term
+  /// is at least a quarter of its peak (τ ∈ [0.21, 0.79] for t_b = ½), less towards the ends. Near
+  /// the ends s → 0 and the composite is the direct movement, which no θ_b moves: a uniform floor
+  /// there was a certificate of infeasibility (T1O2TY's place, a random move past a post) although
+  /// the bounce itself could keep it. Screening and the certificate use it too.
   double constraint_floor = 0.0;
+  /// Added to every clearance row's lower bound, unscaled: solve_bounce_posture sets it to
+  /// SolverOptions::constraint_tolerance, so that the solver's allowed violation still leaves
+  /// g ≥ floor, and re-checks exactly that.
+  double floor_slack = 0.0;
   /// Working set of solve_bounce_posture (m): IPOPT first sees only the screened pairs within
   /// this clearance at the start; after each solve every screened pair is evaluated, and if
   /// one is short the pairs within the band there join and IPOPT runs again. Infinity: every
@@ -133,6 +139,9 @@ class BouncePostureProblem : public NlpProblem {
   int samples() const { return static_cast<int>(tau_.size()); }
   double tau(int sample) const { return tau_[sample]; }
   double shape(int sample) const { return shape_[sample]; }
+  /// What the answer must keep beyond each pair's clearance at `sample` (m):
+  /// constraint_floor·min(1, 4|s_j|/max|s|) (BounceSpec::constraint_floor).
+  double floor(int sample) const { return floor_[sample]; }
   /// Folded bounds of θ_b per joint (rad): (18) at every sample ∩ (20).
   const Eigen::VectorXd& posture_lower() const { return theta_lo_; }
   const Eigen::VectorXd& posture_upper() const { return theta_hi_; }
@@ -159,6 +168,8 @@ class BouncePostureProblem : public NlpProblem {
   void set_working_set(std::vector<int> indices);
   /// The clearance g (m) of every screened combination at y.
   Eigen::VectorXd screened_clearances(const Eigen::VectorXd& y) const;
+  /// screened_clearances(y) less each combination's floor(sample) (m): ≥ 0 where it holds.
+  Eigen::VectorXd screened_excess(const Eigen::VectorXd& y) const;
   /// Upper bound (m) on how far the centre of sphere `sphere` can move away from its position
   /// on the direct movement at `sample`, over every θ_b within the bounds.
   double displacement_bound(int sample, int sphere) const;
@@ -190,7 +201,7 @@ class BouncePostureProblem : public NlpProblem {
   BounceSpec spec_;
   Eigen::VectorXd q0_;      // θ₀ (rad)
   Eigen::VectorXd lambda_;  // size dof
-  std::vector<double> tau_, shape_;
+  std::vector<double> tau_, shape_, floor_;
   Eigen::MatrixXd direct_;  // dof × samples: d_j
   Eigen::VectorXd limit_lo_, limit_hi_, theta_lo_, theta_hi_, y_lo_, y_hi_, y_least_, y0_;
   BounceSetup setup_ = BounceSetup::kOk;

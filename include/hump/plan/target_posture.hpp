@@ -203,7 +203,9 @@ double arm_reach(const RobotModel& robot);
 /// until an answer clears every pair of the request (at most 8 solves). Every answer is
 /// re-checked against all pairs (slack 1e-6 on the tolerances and clearances); when no answer
 /// passes, a solve without clearances tells kCollision (it succeeds) from kUnreachable (it is
-/// infeasible too) and kSolverFailure (anything else). Throws std::invalid_argument for a null
+/// infeasible too) and kSolverFailure (anything else). When it succeeds, the clearance rounds
+/// run once more from its posture (a solve from the start can stall behind an obstacle far
+/// from a pose that is reachable with the clearances) before kCollision is reported. Throws std::invalid_argument for a null
 /// robot or wrong sizes; rethrows what the problem threw.
 TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                                          const PlannerSettings& settings);
