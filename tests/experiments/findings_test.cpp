@@ -231,8 +231,10 @@ class AvoidanceOn : public ::testing::TestWithParam<std::string> {};
 // contacts are not collisions).
 TEST_P(AvoidanceOn, PlansCollisionFree) {
   if (GetParam() == "T1O2TY")
-    KNOWN_DISAGREEMENT("the target posture 100 mm above T1 beside the tall obstacle is not "
-                       "found (local solve: f3_proximal / obstacle); T1O2SY plans");
+    KNOWN_DISAGREEMENT("the place's transport finds no bounce posture: its target (100 mm "
+                       "above T1) leaves the fingers 1 mm off the tall obstacle's clearance and "
+                       "the re-timed composite's repairs end infeasible; T1O2SY plans "
+                       "(docs/experiments.md)");
   const Problem problem = read_experiment(GetParam());
   const Plan plan = plan_task(problem);
   ASSERT_TRUE(plan.ok()) << failures(plan);
