@@ -184,11 +184,11 @@ BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const Clearanc
     shape_.push_back(back_and_forth_shape(tau, spec_.t_b).s);
   }
   double peak = 0.0;
-  for (double v : shape_) peak = std::max(peak, std::abs(v));
+  for (double s : shape_) peak = std::max(peak, std::abs(s));
   // The full repair margin wherever the back-and-forth term is at least a quarter of its
   // peak, tapering to 0 at the ends, where it vanishes and no θ_b moves the composite.
-  for (double v : shape_)
-    floor_.push_back(peak > 0.0 ? spec_.constraint_floor * std::min(1.0, 4.0 * std::abs(v) / peak)
+  for (double s : shape_)
+    floor_.push_back(peak > 0.0 ? spec_.constraint_floor * std::min(1.0, 4.0 * std::abs(s) / peak)
                                 : 0.0);
   if (!(spec_.floor_slack >= 0.0))
     throw std::invalid_argument("BouncePostureProblem: floor_slack must be ≥ 0");

@@ -180,8 +180,7 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
                                 std::to_string(RobotModel::kHandJoints));
   if (!(settings.position_tolerance > 0.0) || !(settings.orientation_tolerance > 0.0))
     throw std::invalid_argument(
-        "TargetPostureProblem: position and orientation tolerances must "
-        "be > 0");
+        "TargetPostureProblem: position and orientation tolerances must be > 0");
   if (!(settings.limit_margin >= 0.0))
     throw std::invalid_argument("TargetPostureProblem: limit_margin must be ≥ 0");
   const Eigen::Index lambda_size = settings.lambda.size();
@@ -511,12 +510,9 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     // A local solve from the start may stall far from the pose behind an obstacle (T1O2TY's
     // place transport: 283 mm off) where the posture that reaches the pose nearly clears it:
     // the same problem again from that posture. The objective is unchanged (distance to θ₀).
+    // `solve`, `check` and `record` then describe this last try; the message, the first.
     const Eigen::VectorXd reaching = full.clamp_to_bounds(pose_solve.x);
-    const TargetPostureCheck first_check = result.check;
-    const SolveResult first_solve = result.solve;
     if (solve_rounds(reaching)) return finish(TargetPostureStatus::kOk, {});
-    result.check = first_check;
-    result.solve = first_solve;
     // Name the obstacle in the way: the worst pair at the posture that reaches the pose.
     const TargetPostureCheck blocked = full.check(reaching);
     std::string culprit;

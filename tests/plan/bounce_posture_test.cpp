@@ -545,7 +545,9 @@ TEST(BounceAros, TheRepairMarginTapersWhereTheBounceVanishes) {
   EXPECT_EQ(problem.floor(last), 0.0);
   for (int j = 0; j <= last; ++j) {
     const bool full = 4.0 * std::abs(problem.shape(j)) >= 1.0 - 1e-12;  // the peak s is ≤ 1
-    if (full) EXPECT_DOUBLE_EQ(problem.floor(j), 0.003) << "τ = " << problem.tau(j);
+    if (full) {
+      EXPECT_DOUBLE_EQ(problem.floor(j), 0.003) << "τ = " << problem.tau(j);
+    }
     EXPECT_LE(problem.floor(j), 0.003);
     EXPECT_GE(problem.floor(j), 0.0);
   }

@@ -65,11 +65,12 @@ struct BounceSpec {
   double screening_margin = 1e-6;
   /// Extra clearance (m) demanded of every pair beyond its own, a repair margin for what
   /// happens between samples: at sample j the NLP asks g ≥ constraint_floor·min(1,
-  /// 4|s_j|/max|s|) (BouncePostureProblem::floor): all of it wherever the back-and-forth term
-  /// is at least a quarter of its peak (τ ∈ [0.21, 0.79] for t_b = ½), less towards the ends. Near
-  /// the ends s → 0 and the composite is the direct movement, which no θ_b moves: a uniform floor
-  /// there was a certificate of infeasibility (T1O2TY's place, a random move past a post) although
-  /// the bounce itself could keep it. Screening and the certificate use it too.
+  /// 4|s_j|/max|s|) (BouncePostureProblem::floor): all of it wherever the back-and-forth
+  /// term is at least a quarter of its peak (τ ∈ [0.21, 0.79] for t_b = ½), less towards the
+  /// ends. There s → 0 and the composite is the direct movement, which no θ_b moves: a
+  /// uniform floor made the NLP infeasible (a certificate, or the solver's local
+  /// infeasibility: T1O2TY's place, random moves past a post) although the bounce could keep
+  /// the pairs clear mid-way. Screening and the certificate use it too.
   double constraint_floor = 0.0;
   /// Added to every clearance row's lower bound, unscaled: solve_bounce_posture sets it to
   /// SolverOptions::constraint_tolerance, so that the solver's allowed violation still leaves

@@ -205,8 +205,8 @@ double arm_reach(const RobotModel& robot);
 /// passes, a solve without clearances tells kCollision (it succeeds) from kUnreachable (it is
 /// infeasible too) and kSolverFailure (anything else). When it succeeds, the clearance rounds
 /// run once more from its posture (a solve from the start can stall behind an obstacle far
-/// from a pose that is reachable with the clearances) before kCollision is reported. Throws std::invalid_argument for a null
-/// robot or wrong sizes; rethrows what the problem threw.
+/// from a pose that is reachable with the clearances) before kCollision is reported. Throws
+/// std::invalid_argument for a null robot or wrong sizes; rethrows what the problem threw.
 TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                                          const PlannerSettings& settings);
 
