@@ -24,3 +24,4 @@ task:
     approach: {direction: [-0.707, 0, 0.707], distance: 160}
     # x_G is world up: lift the bottle 100 mm.
     retreat: {direction: [1, 0, 0], distance: 100}
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}  # a drink: its axis within 5 deg of up

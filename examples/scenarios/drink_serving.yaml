@@ -38,9 +38,11 @@ task:
     # The paper's (0, .707, .707) with its y read as the bottle's axis (drink_pick.yaml).
     approach: {direction: [-0.707, 0, 0.707], distance: 160}  # normalised when read
     retreat: {direction: [1, 0, 0], distance: 100}           # lift 100 mm
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}             # the bottle's axis within 5 deg of up
   - name: place_1
     type: move
     obstacle_clearance: 10
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}             # the bottle's axis within 5 deg of up
     target: pour_upright_palm
   - name: pour
     type: move
@@ -57,6 +59,7 @@ task:
     # Back along -z_G and a little up, 60 mm. The paper gives no retreat here; docs/experiments.md
     # lists the ones tried (most make the move home overshoot a joint limit).
     retreat: {direction: [0.3, 0, -1], distance: 60}
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}             # the bottle's axis within 5 deg of up
   - name: move
     type: move
     posture: home

@@ -23,10 +23,12 @@ task:
     # comes in the last 120 mm along its approach axis z_G.
     approach: {direction: [0, 0, 1], distance: 120}
     retreat: {direction: [1, 0, 0], distance: 120}   # lift it out of the human's hand
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}     # the column's axis within 5 deg of up
   - name: place
     type: place
     target: engage_hole
     approach: {direction: [-1, 0, 0], distance: 120}  # down into the hole
+    keep_upright: {axis: [0, 0, 1], max_tilt: 5}     # the column's axis within 5 deg of up
     retreat: {direction: [0, 0, -1], distance: 100}   # back off the column, along -z_G
   - name: move
     type: move

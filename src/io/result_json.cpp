@@ -99,6 +99,7 @@ Json phase_json(const PhaseResult& p) {
   out["bounce_used"] = p.bounce_used;
   out["min_clearance"] = p.min_clearance;
   out["min_clearance_pair"] = p.min_clearance_pair;
+  out["held_tilt"] = p.held_tilt;
   out["timing"] = timing_json(p.timing);
   // With kind, duration and the bounce, these rebuild the closed form (docs/result-format.md).
   out["start_state"] = state_json(phase.start_state());
@@ -137,6 +138,15 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
   }
   out["solve_ms"] = options.wall_clock ? m.solve_ms : 0.0;
   out["retreat_ends_at_rest"] = m.retreat_ends_at_rest;
+  if (m.tilt) {
+    Json t = Json::object();
+    t["object"] = m.tilt->object;
+    t["allowed"] = m.tilt->allowed;
+    t["largest"] = m.tilt->largest;
+    out["tilt"] = t;
+  } else {
+    out["tilt"] = nullptr;
+  }
   if (m.phases.empty()) {
     out["start_time"] = nullptr;
     out["duration"] = nullptr;

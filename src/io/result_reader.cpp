@@ -394,6 +394,7 @@ PhaseResult Reader::phase(const Json& j, int dof) {
     min_clearance = mc.is_null() ? std::numeric_limits<double>::infinity() : number(mc);
   }
   const std::string min_clearance_pair = string_at(j, "min_clearance_pair");
+  const double held_tilt = j.contains("held_tilt") ? number_at(j, "held_tilt") : 0.0;
   TimingResult timing_result;
   {
     const Json& tj = key(j, "timing");
@@ -479,8 +480,8 @@ PhaseResult Reader::phase(const Json& j, int dof) {
     }
   }
   palm = columns_at(j, "palm", 3, samples.t.size());
-  return PhaseResult{name,     *phase,      timing_result, start_time,        samples,
-                     palm,     bounce_used, min_clearance, min_clearance_pair};
+  return PhaseResult{name,     *phase,      timing_result, start_time,         samples,
+                     palm,     bounce_used, min_clearance, min_clearance_pair, held_tilt};
 }
 
 MovementResult Reader::movement(const Json& j, int dof) {
@@ -508,6 +509,12 @@ MovementResult Reader::movement(const Json& j, int dof) {
   }
   m.solve_ms = number_at(j, "solve_ms");
   m.retreat_ends_at_rest = boolean_at(j, "retreat_ends_at_rest");
+  if (j.contains("tilt") && !j.at("tilt").is_null()) {
+    const Json& tj = j.at("tilt");
+    At at(*this, std::string("tilt"));
+    require_object(tj, "an object {\"object\", \"allowed\", \"largest\"} or null");
+    m.tilt = TiltRecord{string_at(tj, "object"), number_at(tj, "allowed"), number_at(tj, "largest")};
+  }
   for (const char* name : {"measures", "measures_all_phases"}) {
     const Json& mj = key(j, name);
     At at(*this, std::string(name));

@@ -35,6 +35,7 @@ constexpr NumberSpec kLambdaSpec{Quantity::kPlain, 0.0, 1e6};
 constexpr NumberSpec kNonNegativeAngleSpec{Quantity::kAngle, 0.0, kMaxAngle};
 constexpr NumberSpec kGripRatioSpec{Quantity::kPlain, 1.0, 10.0};
 constexpr NumberSpec kDirectionSpec{Quantity::kPlain, -1e6, 1e6};
+constexpr NumberSpec kMaxTiltSpec{Quantity::kAngle, 0.0, std::numbers::pi / 2.0, true};
 
 const std::vector<std::string_view> kSettingsKeys = {"lambda",
                                                      "position_tolerance",
@@ -53,6 +54,7 @@ const std::vector<std::string_view> kSettingsKeys = {"lambda",
                                                      "preshape_extra",
                                                      "grip_width_ratio",
                                                      "handoff_overshoot",
+                                                     "hand_over_at_end",
                                                      "dense_check_factor",
                                                      "target_solver",
                                                      "bounce_solver"};
@@ -62,7 +64,7 @@ const std::vector<std::string_view> kSolverKeys = {
     "mu_init",        "warm_start",           "print_level"};
 const std::vector<std::string_view> kMovementKeys = {
     "name",   "type",     "target",  "posture",         "hand",
-    "object", "approach", "retreat", "avoid_obstacles", "obstacle_clearance"};
+    "object", "approach", "retreat", "avoid_obstacles", "obstacle_clearance", "keep_upright"};
 const std::vector<std::string_view> kMovementTypes = {"move", "pick", "place"};
 const std::vector<std::string_view> kHandJointNames = {"spread", "f1", "f2", "f3"};
 
@@ -179,6 +181,22 @@ Scene read_scene_part(const YamlNode& root, const std::string& base_dir) {
   return scene;
 }
 
+// {axis: [x, y, z] in the object's frame, max_tilt: angle in (0, 90°]}.
+KeepUpright read_keep_upright(const YamlNode& node) {
+  node.expect_map("{axis: [x, y, z] in the object's frame, max_tilt: the largest tilt from up}");
+  node.check_keys({"axis", "max_tilt"});
+  const YamlNode axis = node.get("axis", "3 numbers [x, y, z]: the object's axis kept up");
+  const Eigen::Vector3d a = axis.vector3(kDirectionSpec);
+  const double norm = a.norm();
+  if (!(norm >= kMinDirectionNorm))
+    axis.fail("found an axis of length " + format_number(norm) +
+              ", expected a non-zero axis [x, y, z] (any length; it is normalised)");
+  KeepUpright k;
+  k.axis_O = a / norm;
+  k.max_tilt = node.number("max_tilt", kMaxTiltSpec);
+  return k;
+}
+
 std::vector<std::pair<std::string, GraspSpec>> read_grasps(const YamlNode& node, const Scene& scene,
                                                            const RobotModel& robot) {
   node.expect_map("a map from object names to grasps {position, quaternion or euler_zyx, width}");
@@ -289,6 +307,7 @@ PlannerSettings read_settings(const YamlNode& node, const RobotModel& robot) {
   s.grip_width_ratio = node.number_or("grip_width_ratio", kGripRatioSpec, s.grip_width_ratio);
   s.handoff_overshoot =
       node.number_or("handoff_overshoot", kNonNegativeAngleSpec, s.handoff_overshoot);
+  s.hand_over_at_end = node.boolean_or("hand_over_at_end", s.hand_over_at_end);
   if (const std::optional<YamlNode> v = node.find("dense_check_factor"))
     s.dense_check_factor = read_int(*v, 10, 1000);
   if (const std::optional<YamlNode> v = node.find("target_solver"))
@@ -486,7 +505,7 @@ std::vector<std::string_view> movement_fields(MovementType type) {
       fields.insert(fields.end(), {"target", "object", "approach", "retreat"});
       break;
   }
-  fields.insert(fields.end(), {"avoid_obstacles", "obstacle_clearance"});
+  fields.insert(fields.end(), {"avoid_obstacles", "obstacle_clearance", "keep_upright"});
   return fields;
 }
 
@@ -579,6 +598,7 @@ MovementSpec read_movement(const YamlNode& node, const Problem& p,
                  join_names(fields, " and "));
 
   const RobotModel& robot = p.robot;
+  const bool held_before = held.has_value();
   switch (m.type) {
     case MovementType::kMove: {
       const std::optional<YamlNode> target = node.find("target");
@@ -631,6 +651,17 @@ MovementSpec read_movement(const YamlNode& node, const Problem& p,
   m.avoid_obstacles = node.boolean_or("avoid_obstacles", true);
   if (const std::optional<YamlNode> clearance = node.find("obstacle_clearance"))
     m.obstacle_clearance = clearance->number(kClearanceSpec);
+  if (const std::optional<YamlNode> upright = node.find("keep_upright")) {
+    // Only what the hand carries can be kept upright: a move or place holding an object, or a
+    // pick's retreat.
+    const bool carries = m.type == MovementType::kPick ? m.retreat.has_value() : held_before;
+    if (!carries)
+      upright->fail(std::string("found keep_upright in a ") + to_string(m.type) +
+                    (m.type == MovementType::kPick ? " without a retreat"
+                                                   : " while the hand holds nothing") +
+                    ", expected it only where the hand carries an object");
+    m.keep_upright = read_keep_upright(*upright);
+  }
   return m;
 }
 

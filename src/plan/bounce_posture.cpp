@@ -197,6 +197,9 @@ BouncePostureProblem::BouncePostureProblem(const Kinematics& kin, const Clearanc
   map_bounds();
   screen();
   data_.assign(tau_.size(), kin_.make_data());
+  if (clearances_.upright())
+    for (int j = 1; j + 1 < samples(); ++j)
+      if (shape_[j] > 0.0) upright_samples_.push_back(j);
   working_.resize(screened_.size());
   for (size_t r = 0; r < screened_.size(); ++r) working_[r] = static_cast<int>(r);
   build_structure();
@@ -409,6 +412,16 @@ void BouncePostureProblem::build_structure() {
   pair_columns_.assign(static_cast<size_t>(clearances_.size()), {});
   for (int k = 0; k < clearances_.size(); ++k)
     pair_columns_[k] = sphere_columns[clearances_.pairs()[k].sphere];
+  if (clearances_.upright()) {
+    std::vector<bool> joint_used(static_cast<size_t>(kin_.dof()), false);
+    for (const ChainLink& l : joint_chain(kin_, clearances_.upright()->frame)) joint_used[l.joint] = true;
+    for (int c = 0; c < v.variables(); ++c)
+      for (int k = 0; k < kin_.dof(); ++k)
+        if (joint_used[k] && v.map(k, c) > 0.0) {
+          upright_columns_.push_back(c);
+          break;
+        }
+  }
   update_working_structure();
 }
 
@@ -416,8 +429,13 @@ void BouncePostureProblem::build_structure() {
 // set of every screened row (thousands on the toy pick's repair) was built and thrown away.
 SparsityPattern BouncePostureProblem::jacobian_structure() const {
   SparsityPattern structure;
-  for (int r = 0; r < num_constraints(); ++r)
+  for (int r = 0; r < clearance_rows(); ++r)
     for (int c : pair_columns_[working(r).pair]) {
+      structure.rows.push_back(r);
+      structure.cols.push_back(c);
+    }
+  for (int r = clearance_rows(); r < num_constraints(); ++r)
+    for (int c : upright_columns_) {
       structure.rows.push_back(r);
       structure.cols.push_back(c);
     }
@@ -426,7 +444,8 @@ SparsityPattern BouncePostureProblem::jacobian_structure() const {
 
 void BouncePostureProblem::update_working_structure() {
   std::vector<bool> used(tau_.size(), false);
-  for (int r = 0; r < num_constraints(); ++r) used[working(r).sample] = true;
+  for (int r = 0; r < clearance_rows(); ++r) used[working(r).sample] = true;
+  for (int j : upright_samples_) used[j] = true;
   active_samples_.clear();
   for (int j = 0; j < samples(); ++j)
     if (used[j]) active_samples_.push_back(j);
@@ -469,6 +488,17 @@ Eigen::VectorXd BouncePostureProblem::screened_clearances(const Eigen::VectorXd&
   return g;
 }
 
+Eigen::VectorXd BouncePostureProblem::upright_values(const Eigen::VectorXd& y) const {
+  const Eigen::VectorXd theta_b = bounce_posture(y);
+  Eigen::VectorXd c(static_cast<Eigen::Index>(upright_samples_.size()));
+  KinematicsData data = kin_.make_data();
+  for (size_t i = 0; i < upright_samples_.size(); ++i) {
+    kin_.forward(composite(upright_samples_[i], theta_b), data);
+    c[static_cast<Eigen::Index>(i)] = clearances_.upright_value(data);
+  }
+  return c;
+}
+
 Eigen::VectorXd BouncePostureProblem::screened_excess(const Eigen::VectorXd& y) const {
   Eigen::VectorXd g = screened_clearances(y);
   for (size_t r = 0; r < screened_.size(); ++r)
@@ -485,8 +515,9 @@ void BouncePostureProblem::bounds(Eigen::Ref<Eigen::VectorXd> x_lower,
                                   Eigen::Ref<Eigen::VectorXd> g_upper) const {
   x_lower = y_lo_;
   x_upper = y_hi_;
-  for (Eigen::Index r = 0; r < g_lower.size(); ++r)
-    g_lower[r] = floor_[working(static_cast<int>(r)).sample] + spec_.floor_slack;
+  for (int r = 0; r < clearance_rows(); ++r)
+    g_lower[r] = floor_[working(r).sample] + spec_.floor_slack;
+  for (int r = clearance_rows(); r < num_constraints(); ++r) g_lower[r] = spec_.floor_slack;
   g_upper.setConstant(kNlpInfinity);
 }
 
@@ -503,12 +534,14 @@ void BouncePostureProblem::new_point(const Eigen::VectorXd& y) {
   theta_b_ = bounce_posture(y);
   for (int j : active_samples_) kin_.forward(composite(j, theta_b_), data_[j]);
   g_.resize(num_constraints());
-  for (int r = 0; r < num_constraints(); ++r) {
+  for (int r = 0; r < clearance_rows(); ++r) {
     const BounceConstraint& c = working(r);
     g_[r] = pair_clearance(
         clearances_, c.pair,
         sphere_center(data_[c.sample], clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
   }
+  for (size_t i = 0; i < upright_samples_.size(); ++i)
+    g_[clearance_rows() + static_cast<int>(i)] = clearances_.upright_value(data_[upright_samples_[i]]);
   jacobian_current_ = false;
 }
 
@@ -534,7 +567,13 @@ void BouncePostureProblem::evaluate_jacobians() {
   const int dof = kin_.dof();
   g_rows_.resize(static_cast<size_t>(num_constraints()));
   Eigen::Matrix3Xd J(3, dof);
-  for (int r = 0; r < num_constraints(); ++r) {
+  for (size_t i = 0; i < upright_samples_.size(); ++i) {
+    const int j = upright_samples_[i];
+    Eigen::RowVectorXd row(dof);
+    clearances_.upright_gradient(kin_, data_[j], row);
+    g_rows_[static_cast<size_t>(clearance_rows()) + i] = shape_[j] * row;  // dq_j/dθ_b = s_j·I
+  }
+  for (int r = 0; r < clearance_rows(); ++r) {
     const BounceConstraint& c = working(r);
     const ClearancePair& p = clearances_.pairs()[c.pair];
     const CollisionSphere& sp = clearances_.spheres()[p.sphere];
@@ -552,14 +591,21 @@ void BouncePostureProblem::jacobian_values(Eigen::Ref<Eigen::VectorXd> values) {
   if (!jacobian_current_) evaluate_jacobians();
   const Eigen::MatrixXd& M = spec_.variables.map;
   Eigen::Index e = 0;
-  for (int r = 0; r < num_constraints(); ++r)
+  for (int r = 0; r < clearance_rows(); ++r)
     for (int c : pair_columns_[working(r).pair])
       values[e++] = g_rows_[r].dot(M.col(c));  // chain rule through θ_b = offset + M·y
+  for (int r = clearance_rows(); r < num_constraints(); ++r)
+    for (int c : upright_columns_) values[e++] = g_rows_[r].dot(M.col(c));
 }
 
 std::string BouncePostureProblem::constraint_name(int index) const {
-  const BounceConstraint& c = working(index);
   std::ostringstream out;
+  if (index >= clearance_rows()) {
+    const int j = upright_samples_.at(static_cast<size_t>(index - clearance_rows()));
+    out << clearances_.upright()->object << " upright at sample " << j << " (τ = " << tau_[j] << ")";
+    return out.str();
+  }
+  const BounceConstraint& c = working(index);
   out << "clearance " << clearances_.pair_name(c.pair) << " at sample " << c.sample
       << " (τ = " << tau_[c.sample] << ")";
   return out.str();

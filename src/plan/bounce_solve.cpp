@@ -60,6 +60,7 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
   double worst_excess = kInf;  // g − floor at the worst (sample, pair)
   std::string worst_pair;
   int worst_sample = 0;
+  int tilted = -1;  // the first sample whose upright row fails
   std::ostringstream why;
   for (int j = 0; j < problem.samples(); ++j) {
     const Eigen::VectorXd q = problem.composite(j, theta_b);
@@ -70,6 +71,10 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
             << ", " << problem.limit_upper()[k] << "] at τ = " << problem.tau(j);
     if (j == 0 || j + 1 == problem.samples()) continue;  // the start and target postures
     kin.forward(q, data);
+    // The held object's upright rows, within the solver's constraint tolerance.
+    if (set.upright() && problem.shape(j) > 0.0 && tilted < 0 &&
+        set.upright_value(data) < -problem.spec().floor_slack)
+      tilted = j;
     for (int k = 0; k < set.size(); ++k) {
       const ClearancePair& p = set.pairs()[k];
       if (p.self() || !pair_active(p, problem.tau(j))) continue;
@@ -91,6 +96,9 @@ bool recheck(const BouncePostureProblem& problem, const Kinematics& kin, const C
         << " m at τ = " << problem.tau(worst_sample)
         << " at the solver's bounce posture, below the " << problem.floor(worst_sample)
         << " m required";
+  if (tilted >= 0 && why.tellp() == 0)
+    why << set.upright()->object << " tilts past " << kUprightNlpFraction
+        << " of its cone at τ = " << problem.tau(tilted) << " at the solver's bounce posture";
   if (why.tellp() == 0) return true;
   out.message = why.str();
   return false;
@@ -218,7 +226,9 @@ BounceResult solve_bounce_posture(const Kinematics& kin, const ClearanceSet& cle
   const Eigen::VectorXd excess = problem.screened_excess(working.y);
   working.in_set.assign(static_cast<size_t>(excess.size()), false);
   const double band = current.floor_slack + spec.working_band;
-  if (excess.size() == 0 || excess.minCoeff() >= 0.0) {
+  const Eigen::VectorXd upright = problem.upright_values(working.y);
+  const bool upright_holds = upright.size() == 0 || upright.minCoeff() >= 0.0;
+  if (upright_holds && (excess.size() == 0 || excess.minCoeff() >= 0.0)) {
     out.solver_status = SolveStatus::kSolved;
     out.record.status = SolveStatus::kSolved;
     out.record.backend = options.backend;  // the one that would have run

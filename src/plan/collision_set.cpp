@@ -69,6 +69,34 @@ std::vector<Obstacle> scene_obstacles(const Scene& scene, const RobotModel& robo
 ClearanceSet::ClearanceSet(std::vector<CollisionSphere> spheres, std::vector<Obstacle> obstacles)
     : spheres_(std::move(spheres)), obstacles_(std::move(obstacles)) {}
 
+ClearanceSet ClearanceSet::without_pairs() const {
+  ClearanceSet out(spheres_, obstacles_);
+  out.upright_ = upright_;
+  return out;
+}
+
+namespace {
+Eigen::Vector3d upright_axis_W(const UprightConstraint& u, const KinematicsData& data) {
+  return data.X_WF[static_cast<size_t>(u.frame)].linear() * u.axis_P;
+}
+}  // namespace
+
+double ClearanceSet::tilt(const KinematicsData& data) const {
+  if (!upright_) return 0.0;
+  return std::acos(std::clamp(upright_axis_W(*upright_, data).z(), -1.0, 1.0));
+}
+
+double ClearanceSet::upright_value(const KinematicsData& data) const {
+  return upright_axis_W(*upright_, data).z() - std::cos(kUprightNlpFraction * upright_->max_tilt);
+}
+
+void ClearanceSet::upright_gradient(const Kinematics& kin, const KinematicsData& data,
+                                    Eigen::Ref<Eigen::RowVectorXd> row) const {
+  Eigen::Matrix3Xd J(3, kin.dof());
+  kin.axis_jacobian(data, upright_->frame, upright_axis_W(*upright_, data), J);
+  row = J.row(2);
+}
+
 void ClearanceSet::add_pairs(ObstacleKind kind, double clearance,
                              const std::vector<std::string>& skip_links) {
   for (int o = 0; o < static_cast<int>(obstacles_.size()); ++o) {

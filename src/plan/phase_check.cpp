@@ -3,10 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <vector>
 
 namespace hump {
+
+namespace {
+// rad: the NLPs keep 5 % of the cone in hand (ClearanceSet::upright_value), far above this.
+constexpr double kTiltSlack = 1e-9;
+}  // namespace
 
 PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinematics& kin,
                        const ClearanceSet& clearances, const Eigen::VectorXd& q_min,
@@ -37,6 +43,9 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
            (p.self() ? travelled[static_cast<size_t>(p.other_sphere)] : 0.0);
   };
   constexpr double kRoundoff = 1e-9;  // m, far above the rounding of g
+  const std::optional<UprightConstraint>& upright = clearances.upright();
+  Eigen::Matrix3Xd J_axis(3, kin.dof());
+  double tilt_prev = 0.0, rate_prev = 0.0;  // the previous sample's tilt (rad), |u̇| (rad/s)
   for (int i = 0; i <= intervals; ++i) {
     const double tau = static_cast<double>(i) / intervals;
     const double t = tau * T;
@@ -45,6 +54,19 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     max_acc = max_acc.cwiseMax(sample.qdd.cwiseAbs());
     max_jerk = max_jerk.cwiseMax(sample.qddd.cwiseAbs());
     kin.forward(sample.q, data);
+    if (upright) {
+      const Eigen::Vector3d u = data.X_WF[static_cast<size_t>(upright->frame)].linear() * upright->axis_P;
+      kin.axis_jacobian(data, upright->frame, u, J_axis);
+      const double tilt = clearances.tilt(data), rate = (J_axis * sample.qd).norm();
+      double bound = tilt;
+      if (i > 0) bound = std::max(bound, 0.5 * (tilt + tilt_prev + h * std::max(rate, rate_prev)));
+      if (bound > out.max_tilt) {
+        out.max_tilt = bound;
+        out.max_tilt_time = t;
+      }
+      tilt_prev = tilt;
+      rate_prev = rate;
+    }
     clearances.centres(data, centres);
     if (i > 0)
       for (size_t s = 0; s < n_spheres; ++s) travelled[s] += (centres[s] - previous[s]).norm();
@@ -135,6 +157,15 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
         out.ok = false;
       }
     }
+  }
+  if (upright && out.max_tilt > upright->max_tilt + kTiltSlack) {
+    std::ostringstream why;
+    why.precision(3);
+    why << upright->object << " tilts " << out.max_tilt * 180.0 / std::numbers::pi
+        << " deg from upright, more than its " << upright->max_tilt * 180.0 / std::numbers::pi
+        << " deg, near t = " << out.max_tilt_time << " s";
+    if (out.ok) out.reason = why.str();
+    out.ok = false;
   }
   if (out.min_clearance < 0.0) {
     std::ostringstream why;

@@ -24,13 +24,23 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// An object in the hand: its pose in the palm frame, its grasp, its covering spheres.
+// An object in the hand: its pose in the palm frame, its grasp, its covering spheres, and
+// the cone its axis keeps about world up if it is carried upright.
 struct Held {
   std::string object;
   Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
   PowerGrasp grasp;
   std::vector<CollisionSphere> spheres;
+  std::optional<UprightConstraint> upright;  // while the current movement keeps it upright
 };
+
+// The movement's keep_upright for the object it carries, in the palm frame.
+std::optional<UprightConstraint> upright_of(const MovementSpec& spec, const Held& held,
+                                            int palm_frame) {
+  if (!spec.keep_upright) return std::nullopt;
+  return UprightConstraint{held.object, (held.X_PO.linear() * spec.keep_upright->axis_O).normalized(),
+                           spec.keep_upright->max_tilt, palm_frame};
+}
 
 // What stays fixed while a task is planned.
 struct Context {
@@ -338,7 +348,7 @@ void store_phase(const Context& c, const std::string& name, TimedPhase&& tp, dou
   if (!tp.phase) return;  // zero movement: nothing to execute
   const Phase& p = *tp.phase;
   PhaseResult r{name, p, tp.timing, clock, p.sample(tp.timing.steps), {}, tp.bounce_used,
-                tp.check.min_clearance, tp.check.min_pair};
+                tp.check.min_clearance, tp.check.min_pair, tp.check.max_tilt};
   KinematicsData d = c.kin.make_data();
   r.palm.resize(3, r.samples.samples());
   for (int i = 0; i < r.samples.samples(); ++i) {
@@ -407,6 +417,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   Failure fail;
   const RobotModel& robot = c.robot;
   const PlannerSettings& s = c.settings;
+  if (held) held->upright = upright_of(spec, *held, c.kin.palm_frame());
   auto finish = [&](bool ok) {
     m.ok = ok;
     if (!ok) {
@@ -422,8 +433,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       m.measures = movement_measures(c, m, false);
       m.measures_all_phases = movement_measures(c, m, true);
       m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
-      // An approach ends in a stop (grasp or release) with (28)'s q̈ = −α₀: the next movement
-      // starts from rest there; handing the deceleration on would push (22) past its range.
+      // An approach stops (grasp or release): q̇ = q̈ = 0 exactly, not to rounding.
       if (!m.phases.empty() && m.phases.back().name == "approach")
         m.end_state = JointState::at_rest(m.end_state.q);
       state = m.end_state;
@@ -435,6 +445,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     if (held) {
       cs.held_object = held->object;
       cs.held_spheres = held->spheres;
+      cs.held_upright = held->upright;
     }
     return make_target_clearances(robot, scene, cs, s);
   };
@@ -504,6 +515,9 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
                                spec.avoid_obstacles, nullptr, m, fail);
     if (!tran) return finish(false);
     store_phase(c, "transport", std::move(*tran), clock, m);
+    if (held && held->upright)
+      m.tilt = TiltRecord{held->object, held->upright->max_tilt,
+                          m.phases.empty() ? 0.0 : m.phases.front().held_tilt};
     return finish(true);
   }
 
@@ -543,6 +557,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     h.X_PO = palm_pose(c, q_app).inverse() * object->X_WO;
     h.spheres = cover_held_object(*object, h.X_PO, c.kin.palm_frame(), robot.sphere_inflation,
                                   robot.palm_sphere_radius);
+    h.upright = upright_of(spec, h, c.kin.palm_frame());
     held_after = h;
   } else {
     const Eigen::Isometry3d X_WO = palm_pose(c, q_app) * held->X_PO;
@@ -558,6 +573,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     if (pick) {
       ret_spec.held_object = held_after->object;
       ret_spec.held_spheres = held_after->spheres;
+      ret_spec.held_upright = held_after->upright;
       ret_spec.held_on_support = true;  // the object leaves the table during the retreat
     } else {
       ret_spec.target_object = held->object;  // just released: the fingers open around it
@@ -592,6 +608,12 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   store_phase(c, "transport", std::move(*tran), clock, m);
   if (app) store_phase(c, "approach", std::move(*app), clock, m);
   if (ret) store_phase(c, "retreat", std::move(*ret), clock, m);
+  // An upright object carried in the transport and approach (place) or the retreat (pick).
+  const std::optional<UprightConstraint>& upright = pick ? held_after->upright : held->upright;
+  if (upright) {
+    m.tilt = TiltRecord{upright->object, upright->max_tilt, 0.0};
+    for (const PhaseResult& ph : m.phases) m.tilt->largest = std::max(m.tilt->largest, ph.held_tilt);
+  }
   held = held_after;
   scene = scene_after;
   return finish(true);
@@ -661,7 +683,12 @@ Plan plan_task(const Problem& problem) {
   std::optional<Before> before_previous;
   for (const MovementSpec& spec : problem.task) {
     Before before{state, scene, held, clock};
-    MovementResult m = plan_movement_with_margins(c, spec, state, scene, held, clock, false);
+    // The task ends at rest: nothing takes over the last retreat's (29) end velocity.
+    const bool last = &spec == &problem.task.back();
+    const bool end_at_rest = last && !c.settings.hand_over_at_end && spec.retreat.has_value();
+    MovementResult m =
+        plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
+    m.retreat_ends_at_rest = end_at_rest && m.ok;
     // A movement that starts moving (the previous retreat, (29)) and fails — a hand-off that
     // overshoots, or anything the inherited velocity causes — is planned again from rest,
     // with the previous movement's retreat ending at rest (a stop the paper does not make).
@@ -679,7 +706,8 @@ Plan plan_task(const Problem& problem) {
         clock = b.clock;
         before = b;  // what this movement now starts from
         const double failed_ms = m.solve_ms;
-        m = plan_movement_with_margins(c, spec, state, scene, held, clock, false);
+        m = plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
+        m.retreat_ends_at_rest = end_at_rest && m.ok;
         m.solve_ms += failed_ms;
       }
     }

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -45,7 +46,7 @@ bool pose_holds(const TargetPostureCheck& c, const PlannerSettings& s) {
   // gets √3 times the slack.
   return c.position_error <= s.position_tolerance + std::sqrt(3.0) * kCheckSlack &&
          c.orientation_error <= s.orientation_tolerance + kCheckSlack &&
-         c.limit_violation <= kCheckSlack;
+         c.limit_violation <= kCheckSlack && c.tilt_excess <= kCheckSlack;
 }
 
 bool clearances_hold(const TargetPostureCheck& c) { return c.min_clearance >= -kCheckSlack; }
@@ -57,6 +58,9 @@ std::string describe(const TargetPostureCheck& c, const ClearanceSet& set) {
     s += ", smallest clearance " + fmt(c.min_clearance * 1e3) + " mm (" +
          set.pair_name(c.min_clearance_pair) + ")";
   if (c.limit_violation > 0.0) s += ", joint limits exceeded by " + fmt(c.limit_violation) + " rad";
+  if (c.tilt_excess > 0.0)
+    s += ", " + set.upright()->object + " tilts " + fmt(c.tilt * 180.0 / std::numbers::pi) +
+         " deg, more than its " + fmt(set.upright()->max_tilt * 180.0 / std::numbers::pi);
   return s;
 }
 
@@ -116,6 +120,7 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
     });
 
   ClearanceSet set(std::move(spheres), obstacles);
+  set.set_upright(spec.held_upright);
   const int total = static_cast<int>(set.spheres().size());
   for (int o = 0; o < static_cast<int>(obstacles.size()); ++o) {
     const Obstacle& obstacle = obstacles[o];
@@ -222,8 +227,12 @@ void TargetPostureProblem::bounds(Eigen::Ref<Eigen::VectorXd> x_lower,
   g_upper.head<3>().setConstant(box);
   g_lower[kOrientationRow] = -kNlpInfinity;
   g_upper[kOrientationRow] = orientation_tolerance_;
-  g_lower.tail(clearances_.size()).setConstant(clearance_margin_);
-  g_upper.tail(clearances_.size()).setConstant(kNlpInfinity);
+  g_lower.segment(kFirstClearanceRow, clearances_.size()).setConstant(clearance_margin_);
+  g_upper.segment(kFirstClearanceRow, clearances_.size()).setConstant(kNlpInfinity);
+  if (upright_row() >= 0) {
+    g_lower[upright_row()] = 0.0;
+    g_upper[upright_row()] = kNlpInfinity;
+  }
 }
 
 void TargetPostureProblem::initial_point(Eigen::Ref<Eigen::VectorXd> x0) const {
@@ -274,8 +283,9 @@ void TargetPostureProblem::constraints(Eigen::Ref<Eigen::VectorXd> g) {
   g[kOrientationRow] = (x_H_ - R_WT.col(0)).squaredNorm() + (z_H_ - R_WT.col(2)).squaredNorm();
   if (clearances_.size() > 0) {
     ensure_clearances();
-    g.tail(clearances_.size()) = g_clear_;
+    g.segment(kFirstClearanceRow, clearances_.size()) = g_clear_;
   }
+  if (upright_row() >= 0) g[upright_row()] = clearances_.upright_value(data_);
 }
 
 void TargetPostureProblem::jacobian_values(Eigen::Ref<Eigen::VectorXd> values) {
@@ -293,7 +303,12 @@ void TargetPostureProblem::jacobian_values(Eigen::Ref<Eigen::VectorXd> values) {
                            2.0 * (z_H_ - R_WT.col(2)).transpose() * J_z.leftCols(n_);
   if (clearances_.size() > 0) {
     ensure_clearances();
-    J.bottomRows(clearances_.size()) = J_clear_.leftCols(n_);
+    J.middleRows(kFirstClearanceRow, clearances_.size()) = J_clear_.leftCols(n_);
+  }
+  if (upright_row() >= 0) {
+    Eigen::RowVectorXd row(dof);
+    clearances_.upright_gradient(kin_, data_, row);
+    J.row(upright_row()) = row.head(n_);
   }
 }
 
@@ -302,6 +317,7 @@ std::string TargetPostureProblem::constraint_name(int index) const {
   if (index == kOrientationRow) return "palm orientation";
   const int k = index - kFirstClearanceRow;
   if (k >= 0 && k < clearances_.size()) return "clearance " + clearances_.pair_name(k);
+  if (index == upright_row()) return clearances_.upright()->object + " upright";
   return {};
 }
 
@@ -341,6 +357,10 @@ TargetPostureCheck TargetPostureProblem::check(const Eigen::VectorXd& x) const {
     c.min_clearance_pair = static_cast<int>(k);
   }
   c.limit_violation = std::max({0.0, (lower_ - x).maxCoeff(), (x - upper_).maxCoeff()});
+  if (clearances_.upright()) {
+    c.tilt = clearances_.tilt(data);
+    c.tilt_excess = std::max(0.0, c.tilt - clearances_.upright()->max_tilt);
+  }
   return c;
 }
 
@@ -454,7 +474,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   const auto solve_rounds = [&](const Eigen::VectorXd& x0) {
     add_near_pairs(x0);
     for (int round = 0; round < kMaxRounds; ++round) {
-      ClearanceSet subset(all.spheres(), all.obstacles());
+      ClearanceSet subset = all.without_pairs();
       for (int k = 0; k < all.size(); ++k)
         if (active[static_cast<size_t>(k)]) subset.add_pair(all.pairs()[static_cast<size_t>(k)]);
       TargetPostureProblem problem(robot, request.start, request.hand, request.X_WP,
@@ -500,7 +520,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
 
   // Diagnosis: can the pose be reached within the joint limits at all, clearances aside?
   TargetPostureProblem pose_only(robot, request.start, request.hand, request.X_WP,
-                                 ClearanceSet(all.spheres(), all.obstacles()), settings);
+                                 all.without_pairs(), settings);
   pose_only.set_initial_arm(initial);
   const SolveResult pose_solve = solve(pose_only, settings.target_solver);
   const bool pose_reachable =

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "hump/io/result_json.hpp"
@@ -161,7 +162,7 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
   // Summary of the movements.
   h << "<h2>Movements</h2>\n<table><tr><th class=\"l\">movement</th><th class=\"l\">type</th>"
        "<th class=\"l\">status</th><th>duration (s)</th><th>NJS (L = path)</th><th>NJS (L = "
-       "distance) / paper¹</th><th>NMU / paper</th>"
+       "distance) / paper¹</th><th>NMU / paper</th><th>held object's largest tilt</th>"
     << (options.wall_clock ? "<th>solve ms / paper²</th>" : "") << "</tr>\n";
   for (const MovementResult& m : plan.movements) {
     const PaperMovement* pm = paper ? find_paper_movement(*paper, m.name) : nullptr;
@@ -176,6 +177,13 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
     else
       h << "<td>—</td><td>—</td><td>— / " << (pm ? fixed(pm->njs, 2) : "—") << "</td><td>— / "
         << (pm ? std::to_string(pm->nmu) : "—") << "</td>";
+    // The upright cone of a carried object (keep_upright): how far it tilted, of how much.
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    if (m.ok && m.tilt)
+      h << "<td>" << xml_escape(m.tilt->object) << " " << fixed(m.tilt->largest * kDeg, 2)
+        << "° (at most " << fixed(m.tilt->allowed * kDeg, 1) << "°)</td>";
+    else
+      h << "<td>—</td>";
     if (options.wall_clock)
       h << "<td>" << fixed(m.solve_ms, 0) << " / " << (pm ? fixed(pm->solve_ms, 0) : "—")
         << "</td>";

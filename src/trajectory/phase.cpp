@@ -1,4 +1,4 @@
-// Closed-form phases. Direct (22), approach (26) and retreat (29) are all quintics in
+// Closed-form phases. Direct (22), approach ((26)'s start, a smooth stop) and retreat (29) are quintics in
 // τ = t/T, stored as monomial coefficients (rad); the back-and-forth term (14) is added from
 // its scalar shape (closed_forms.cpp). Derivations in docs/trajectory.md.
 #include "hump/trajectory/phase.hpp"
@@ -153,9 +153,11 @@ Phase Phase::make(PhaseKind kind, const JointState& start, const JointState& tar
     case PhaseKind::kBackAndForth:
       p.q_target_ = start.q;  // it returns to θ₀
       break;
-    case PhaseKind::kApproach:  // (26): ¼Δ(5τ − τ⁵)
+    case PhaseKind::kApproach:  // (26)'s start, a smooth stop: Δ(5τ/4 + 5τ³/2 − 5τ⁴ + 9τ⁵/4)
       c.col(1) = 1.25 * delta;
-      c.col(5) = -0.25 * delta;
+      c.col(3) = 2.5 * delta;
+      c.col(4) = -5.0 * delta;
+      c.col(5) = 2.25 * delta;
       break;
     case PhaseKind::kRetreat:  // (29): ⅓Δ(5τ⁴ − 2τ⁵)
       c.col(4) = (5.0 / 3.0) * delta;

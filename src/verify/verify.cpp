@@ -66,24 +66,37 @@ Jump make_jump(const std::string& where, double time, const JointState& before,
   largest(before.q, after.q, j.position, j.position_joint);
   largest(before.qd, after.qd, j.velocity, j.velocity_joint);
   largest(before.qdd, after.qdd, j.acceleration, j.acceleration_joint);
+  // Distance from rest on either side: the larger of |before| and |after| per joint.
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(before.q.size());
+  const Eigen::VectorXd qd = before.qd.cwiseAbs().cwiseMax(after.qd.cwiseAbs());
+  const Eigen::VectorXd qdd = before.qdd.cwiseAbs().cwiseMax(after.qdd.cwiseAbs());
+  largest(qd, zero, j.rest_velocity, j.rest_velocity_joint);
+  largest(qdd, zero, j.rest_acceleration, j.rest_acceleration_joint);
   return j;
 }
 
+// Every boundary is continuous in q, q̇, q̈; a stop is moreover at rest on both sides (a
+// velocity or acceleration that changes there is a jump in acceleration or unbounded jerk).
 void judge_jump(Jump& j, const VerifyOptions& o) {
+  const bool at_stop = !j.stop.empty() && j.stop != "hand-over";
   j.violation = j.position > o.position_jump || std::abs(j.time_gap) > kTimeGap ||
-                (j.stop.empty() && (j.velocity > o.velocity_jump || j.acceleration > o.acceleration_jump));
+                j.velocity > o.velocity_jump || j.acceleration > o.acceleration_jump ||
+                (at_stop && (j.rest_velocity > o.stop_velocity ||
+                             j.rest_acceleration > o.stop_acceleration));
 }
 
 bool finite_options(const VerifyOptions& o) {
   for (double v : {o.sample_period, o.distance_tolerance, o.position_slack, o.velocity_slack,
                    o.acceleration_slack, o.position_jump, o.velocity_jump, o.acceleration_jump,
+                   o.stop_velocity, o.stop_acceleration,
                    o.position_slack_pose, o.orientation_slack_pose, o.posture_tolerance,
-                   o.contact_window, o.contact_depth_slack, o.max_contact_depth})
+                   o.contact_window, o.contact_depth_slack, o.max_contact_depth, o.tilt_slack})
     if (!std::isfinite(v)) return false;
   return o.sample_period >= 1e-5 && o.position_slack >= 0.0 && o.velocity_slack >= 0.0 &&
          o.acceleration_slack >= 0.0 && o.position_jump >= 0.0 && o.velocity_jump >= 0.0 &&
-         o.acceleration_jump >= 0.0 && o.contact_window >= 0.0 && o.posture_tolerance >= 0.0 &&
-         o.contact_depth_slack >= 0.0 && o.max_contact_depth >= 0.0;
+         o.acceleration_jump >= 0.0 && o.stop_velocity >= 0.0 && o.stop_acceleration >= 0.0 &&
+         o.contact_window >= 0.0 && o.posture_tolerance >= 0.0 &&
+         o.contact_depth_slack >= 0.0 && o.max_contact_depth >= 0.0 && o.tilt_slack >= 0.0;
 }
 
 // The phase names a movement may have, in order.
@@ -247,6 +260,7 @@ struct LimitTracker {
 
 bool PhaseReport::clean() const {
   if (entry.violation || pose.violation || !limits.empty()) return false;
+  if (tilt && tilt->violation) return false;
   for (const ObstacleDistance& d : distances)
     if (d.violation) return false;
   for (const IntendedContact& c : contacts)
@@ -480,6 +494,13 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
           if (mine) pr.contacts[a].reference = std::min(pr.contacts[a].reference, ref[i]);
         }
 
+      // The carried object's upright cone, if the scenario keeps it upright.
+      std::optional<KeepUpright> upright;
+      if (geo.held() >= 0 && spec.keep_upright) {
+        upright = spec.keep_upright;
+        pr.tilt = TiltCheck{geo.object_name(geo.held()), upright->max_tilt, 0.0, ph.start_time, false};
+      }
+
       // Sampling.
       const int n = std::max(1, static_cast<int>(std::ceil(T / options.sample_period - 1e-9)));
       pr.samples = n + 1;
@@ -497,6 +518,14 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
         }
         if (!s.q.allFinite()) continue;  // reported as a limit violation
         geo.set_posture(s.q);
+        if (upright) {
+          const Eigen::Vector3d axis_W = geo.object_pose(geo.held()).linear() * upright->axis_O;
+          const double tilt = std::acos(std::clamp(axis_W.normalized().z(), -1.0, 1.0));
+          if (tilt > pr.tilt->largest) {
+            pr.tilt->largest = tilt;
+            pr.tilt->time = t_task;
+          }
+        }
         for (int i = 0; i < geo.pair_count(); ++i) {
           if (!geo.pair_active(i)) continue;
           const GeometryPair& gp = geo.pair(i);
@@ -564,6 +593,7 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
       }
       for (const LimitViolation& v : limits.v)
         if (v.samples > 0) pr.limits.push_back(v);
+      if (pr.tilt) pr.tilt->violation = pr.tilt->largest > pr.tilt->allowed + options.tilt_slack;
 
       // Final pose.
       const JointState end = phase.end_state();
@@ -586,8 +616,14 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
     report.movements.push_back(std::move(mr));
   }
 
-  report.task_end = make_jump(prev_label + " -> rest", clock, prev, JointState::at_rest(prev.q));
-  report.task_end.stop = "task end";
+  // The task ends at rest, unless the scenario hands the last velocity over to a caller.
+  if (problem.settings.hand_over_at_end) {
+    report.task_end = make_jump(prev_label + " -> hand-over", clock, prev, prev);
+    report.task_end.stop = "hand-over";
+  } else {
+    report.task_end = make_jump(prev_label + " -> rest", clock, prev, JointState::at_rest(prev.q));
+    report.task_end.stop = "task end";
+  }
   judge_jump(report.task_end, options);
   report.verify_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();

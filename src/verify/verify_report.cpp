@@ -44,6 +44,24 @@ std::string jump_text(const Jump& j) {
   return out;
 }
 
+// How far from rest the arm is at a stop: largest |q̇| and |q̈| on either side.
+std::string rest_text(const Jump& j) {
+  std::string out = fmt("|qd| %.3g rad/s", j.rest_velocity);
+  if (j.rest_velocity_joint >= 0 && j.rest_velocity > 0.0) out += fmt(" (q%d)", j.rest_velocity_joint + 1);
+  out += fmt(", |qdd| %.3g rad/s^2", j.rest_acceleration);
+  if (j.rest_acceleration_joint >= 0 && j.rest_acceleration > 0.0)
+    out += fmt(" (q%d)", j.rest_acceleration_joint + 1);
+  return out;
+}
+
+bool is_rest_stop(const Jump& j) { return !j.stop.empty() && j.stop != "hand-over"; }
+
+// A boundary for people: the jumps, and at a stop how far from rest the arm is.
+std::string boundary_text(const Jump& j) {
+  if (!is_rest_stop(j)) return jump_text(j);
+  return jump_text(j) + "; at rest: " + rest_text(j);
+}
+
 std::string limit_text(const LimitViolation& v) {
   return fmt("%s limit: q%d = %.6g %s beyond %.6g at %.3f s (%d samples)", v.kind.c_str(),
              v.joint + 1, v.value, limit_unit(v.kind), v.limit, v.time, v.samples);
@@ -56,6 +74,12 @@ std::string pose_text(const PoseCheck& p) {
                p.orientation_error, p.angle_error);
   out += fmt("posture error %.3g rad", p.posture_error);
   return out;
+}
+
+std::string tilt_text(const TiltCheck& t) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  return fmt("%s tilts %.2f deg from upright at %.3f s (at most %.2f deg)", t.object.c_str(),
+             t.largest * kDeg, t.time, t.allowed * kDeg);
 }
 
 std::string contact_violation_text(const IntendedContact& c) {
@@ -82,6 +106,10 @@ Json jump_json(const Jump& j) {
   out["acceleration_joint"] = j.acceleration_joint;
   out["time_gap"] = j.time_gap;
   out["stop"] = j.stop.empty() ? Json(nullptr) : Json(j.stop);
+  out["rest_velocity"] = j.rest_velocity;
+  out["rest_acceleration"] = j.rest_acceleration;
+  out["rest_velocity_joint"] = j.rest_velocity_joint;
+  out["rest_acceleration_joint"] = j.rest_acceleration_joint;
   out["violation"] = j.violation;
   return out;
 }
@@ -142,6 +170,17 @@ Json phase_json(const PhaseReport& p) {
   out["limit_violations"] = limits;
   out["peak_velocity_ratio"] = p.peak_velocity_ratio;
   out["peak_acceleration_ratio"] = p.peak_acceleration_ratio;
+  if (p.tilt) {
+    Json t = Json::object();
+    t["object"] = p.tilt->object;
+    t["allowed"] = p.tilt->allowed;
+    t["largest"] = p.tilt->largest;
+    t["time"] = p.tilt->time;
+    t["violation"] = p.tilt->violation;
+    out["tilt"] = t;
+  } else {
+    out["tilt"] = nullptr;
+  }
   Json pose = Json::object();
   pose["target"] = p.pose.target;
   pose["position_error"] = p.pose.has_pose ? Json(p.pose.position_error) : Json(nullptr);
@@ -160,7 +199,9 @@ std::vector<std::string> VerifyReport::violations() const {
   for (const MovementReport& m : movements)
     for (const PhaseReport& p : m.phases) {
       const std::string at = m.name + " / " + p.name + ": ";
-      if (p.entry.violation) out.push_back(at + "jump at " + p.entry.where + ": " + jump_text(p.entry));
+      if (p.entry.violation)
+        out.push_back(at + (is_rest_stop(p.entry) ? "stop (" + p.entry.stop + ") at " : "jump at ") +
+                      p.entry.where + ": " + boundary_text(p.entry));
       for (const ObstacleDistance& d : p.distances)
         if (d.violation)
           out.push_back(at + "collision " + d.part + " / " + d.other + ": distance " +
@@ -169,9 +210,12 @@ std::vector<std::string> VerifyReport::violations() const {
       for (const IntendedContact& c : p.contacts)
         if (c.violation) out.push_back(at + contact_violation_text(c));
       for (const LimitViolation& v : p.limits) out.push_back(at + limit_text(v));
+      if (p.tilt && p.tilt->violation) out.push_back(at + "tilt: " + tilt_text(*p.tilt));
       if (p.pose.violation) out.push_back(at + "final pose off " + pose_text(p.pose));
     }
-  if (task_end.violation) out.push_back("task end: " + jump_text(task_end));
+  if (task_end.violation)
+    out.push_back(std::string(is_rest_stop(task_end) ? "task end not at rest: " : "task end: ") +
+                  boundary_text(task_end));
   return out;
 }
 
@@ -192,9 +236,10 @@ std::string verify_summary(const VerifyReport& r) {
                  p.held.empty() ? "" : ", carrying ", p.held.c_str());
       const Jump& e = p.entry;
       if (e.violation)
-        out += "    entry: JUMP " + jump_text(e) + "\n";
+        out += "    entry: " + std::string(is_rest_stop(e) ? "STOP NOT AT REST (" + e.stop + ") " : "JUMP ") +
+               boundary_text(e) + "\n";
       else if (!e.stop.empty())
-        out += "    entry: stop (" + e.stop + ", allowed): " + jump_text(e) + "\n";
+        out += "    entry: stop (" + e.stop + "): " + boundary_text(e) + "\n";
       out += "    min distance:";
       for (size_t i = 0; i < p.distances.size(); ++i) {
         const ObstacleDistance& d = p.distances[i];
@@ -217,10 +262,12 @@ std::string verify_summary(const VerifyReport& r) {
       out += fmt("    peak |qd|/omega_max %.3f, |qdd|/alpha_max %.3f\n", p.peak_velocity_ratio,
                  p.peak_acceleration_ratio);
       for (const LimitViolation& v : p.limits) out += "    LIMIT " + limit_text(v) + "\n";
+      if (p.tilt) out += std::string("    ") + (p.tilt->violation ? "TILT " : "upright: ") + tilt_text(*p.tilt) + "\n";
       out += std::string("    final pose ") + (p.pose.violation ? "OFF " : "") + pose_text(p.pose) + "\n";
     }
   }
-  out += "task end: " + jump_text(r.task_end) + " -> rest (" + r.task_end.stop + ", allowed)\n";
+  out += "task end (" + r.task_end.stop + (r.task_end.violation ? ", VIOLATION" : "") +
+         "): " + boundary_text(r.task_end) + "\n";
   const std::vector<std::string> v = r.violations();
   if (v.empty()) {
     out += "CLEAN: no violation\n";
@@ -252,6 +299,8 @@ std::string verify_to_json(const VerifyReport& r) {
   options["position_jump"] = o.position_jump;
   options["velocity_jump"] = o.velocity_jump;
   options["acceleration_jump"] = o.acceleration_jump;
+  options["stop_velocity"] = o.stop_velocity;
+  options["stop_acceleration"] = o.stop_acceleration;
   options["position_slack_pose"] = o.position_slack_pose;
   options["orientation_slack_pose"] = o.orientation_slack_pose;
   options["posture_tolerance"] = o.posture_tolerance;

@@ -160,5 +160,44 @@ TEST(HeldObject, SpheresCoverCylinderAndBox) {
   }
 }
 
+// The upright row of the NLPs: u_z − cos(0.95·max_tilt) and its gradient, the z row of the axis
+// Jacobian, against central differences at 1000 seeded random postures; tilt() against the
+// angle of the axis from +z.
+TEST(ClearanceSet, UprightValueAndGradientMatchFiniteDifferences) {
+  const RobotModel m = make_aros(ArmSide::kRight);
+  const Kinematics kin(m);
+  ClearanceSet set(make_collision_spheres(m, kin), {});
+  UprightConstraint u;
+  u.object = "bottle";
+  u.axis_P = Eigen::Vector3d(0.3, -0.5, 0.8).normalized();
+  u.max_tilt = 0.1;
+  u.frame = kin.palm_frame();
+  set.set_upright(u);
+  EXPECT_TRUE(set.without_pairs().upright().has_value());
+  std::mt19937 rng(1234);
+  KinematicsData d = kin.make_data(), dp = kin.make_data(), dm = kin.make_data();
+  Eigen::RowVectorXd row(kin.dof());
+  double worst = 0.0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    const Eigen::VectorXd q = random_posture(m, rng);
+    kin.forward(q, d);
+    const Eigen::Vector3d axis = d.X_WF[static_cast<size_t>(u.frame)].linear() * u.axis_P;
+    EXPECT_NEAR(set.upright_value(d), axis.z() - std::cos(kUprightNlpFraction * u.max_tilt), 1e-12);
+    EXPECT_NEAR(set.tilt(d), std::acos(std::clamp(axis.z(), -1.0, 1.0)), 1e-12);
+    set.upright_gradient(kin, d, row);
+    const double h = 1e-6;
+    for (int k = 0; k < kin.dof(); ++k) {
+      Eigen::VectorXd a = q, b = q;
+      a[k] += h;
+      b[k] -= h;
+      kin.forward(a, dp);
+      kin.forward(b, dm);
+      const double fd = (set.upright_value(dp) - set.upright_value(dm)) / (2 * h);
+      worst = std::max(worst, std::abs(fd - row[k]));
+    }
+  }
+  EXPECT_LT(worst, 1e-7);
+}
+
 }  // namespace
 }  // namespace hump

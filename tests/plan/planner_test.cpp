@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <sstream>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -16,6 +20,7 @@
 #include "hump/plan/phase_check.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/robot/aros.hpp"
+#include "hump/verify/verify.hpp"
 
 namespace hump {
 namespace {
@@ -236,6 +241,96 @@ TEST(Planner, AFailedBounceSaysWhereTheDirectMovementIsLastShort) {
   EXPECT_GT(std::stod(why.substr(at + key.size())), 0.9) << why;
   EXPECT_NE(why.find("/ obstacle", at), std::string::npos) << why;
   EXPECT_NE(why.find("no bounce can clear it there", at), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace hump
+
+namespace hump {
+namespace {
+
+// Regression: drink_serving's bottle tilted 16-18 deg during place_1 and place_2 (the transport's
+// joint interpolation between two upright postures). keep_upright holds it within 5 deg in the
+// planner's check, and verify measures the same on the true geometry at 1 ms; with the cone
+// opened to 90 deg the same movements tilt past 5 deg, so the constraint is what holds them.
+TEST(Planner, DrinkServingKeepsTheBottleUpright) {
+  const Problem problem = read_scenario_file(std::string(HUMP_SOURCE_DIR) +
+                                             "/examples/scenarios/drink_serving.yaml");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok());
+  int upright = 0;
+  for (const MovementResult& m : plan.movements) {
+    const MovementSpec& spec = problem.task[static_cast<size_t>(&m - plan.movements.data())];
+    ASSERT_EQ(m.tilt.has_value(), spec.keep_upright.has_value()) << m.name;
+    if (!m.tilt) continue;
+    ++upright;
+    EXPECT_EQ(m.tilt->object, "juice_bottle");
+    EXPECT_LE(m.tilt->largest, m.tilt->allowed) << m.name;
+    EXPECT_NEAR(m.tilt->allowed, 5.0 * std::numbers::pi / 180.0, 1e-12);
+  }
+  EXPECT_EQ(upright, 3);  // the pick's retreat, place_1, place_2
+  const VerifyReport r = verify_plan(problem, plan);
+  EXPECT_TRUE(r.clean());
+  int checked = 0;
+  for (const MovementReport& m : r.movements)
+    for (const PhaseReport& p : m.phases)
+      if (p.tilt) {
+        ++checked;
+        EXPECT_LE(p.tilt->largest, p.tilt->allowed) << m.name << " / " << p.name;
+      }
+  EXPECT_GE(checked, 4);
+
+  Problem open = problem;
+  for (MovementSpec& spec : open.task)
+    if (spec.keep_upright) spec.keep_upright->max_tilt = std::numbers::pi / 2.0;
+  const Plan loose = plan_task(open);
+  ASSERT_TRUE(loose.ok());
+  for (const MovementResult& m : loose.movements)
+    if (m.name == "place_1" || m.name == "place_2") {
+      ASSERT_TRUE(m.tilt.has_value());
+      EXPECT_GT(m.tilt->largest, 10.0 * std::numbers::pi / 180.0) << m.name;
+    }
+}
+
+}  // namespace
+}  // namespace hump
+
+namespace hump {
+namespace {
+
+// Every complete scenario a page of the docs shows (a ```yaml block with a top-level task:)
+// plans — every movement — and passes verify. Regression: docs/scenario-file.md's example
+// parsed (a test read it) but did not plan (exit 3, forearm / table −10.1 mm).
+TEST(Planner, EveryScenarioTheDocsShowPlans) {
+  int scenarios = 0;
+  const std::filesystem::path docs = std::filesystem::path(HUMP_SOURCE_DIR) / "docs";
+  std::vector<std::filesystem::path> pages;
+  for (const auto& entry : std::filesystem::directory_iterator(docs))
+    if (entry.path().extension() == ".md") pages.push_back(entry.path());
+  pages.push_back(std::filesystem::path(HUMP_SOURCE_DIR) / "README.md");
+  for (const std::filesystem::path& page : pages) {
+    std::ifstream in(page);
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
+    for (std::size_t at = text.find("```yaml\n"); at != std::string::npos;
+         at = text.find("```yaml\n", at + 1)) {
+      const std::size_t end = text.find("```", at + 8);
+      ASSERT_NE(end, std::string::npos) << page;
+      const std::string block = text.substr(at + 8, end - at - 8);
+      if (block.find("\ntask:") == std::string::npos && block.rfind("task:", 0) != 0) continue;
+      ++scenarios;
+      const std::string name = page.filename().string() + " at offset " + std::to_string(at);
+      const Problem problem = read_scenario_string(block, name, docs.string());
+      const Plan plan = plan_task(problem);
+      for (const MovementResult& m : plan.movements)
+        EXPECT_TRUE(m.ok) << name << ": " << m.name << ": " << m.failure_reason;
+      ASSERT_TRUE(plan.ok()) << name;
+      const VerifyReport r = verify_plan(problem, plan);
+      EXPECT_TRUE(r.clean()) << name;
+    }
+  }
+  EXPECT_GE(scenarios, 1);
 }
 
 }  // namespace

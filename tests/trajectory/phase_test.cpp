@@ -254,7 +254,10 @@ TEST(BackAndForthPhase, ReturnsToStartAndReachesBounceAtTb) {
 
 // ---------------------------------------------------------------- approach (26), retreat (29)
 
-TEST(Approach, StartsWithFiveQuartersSpeedAndZeroAcceleration) {
+// The paper's (26) stops with q̈(T) = −5Δ/T²: an acceleration jump at the grasp, unbounded jerk.
+// The approach keeps (26)'s start — q̇ = 5Δ/(4T), q̈ = 0, what the transport hands over — and
+// stops at rest with zero acceleration: the quintic (22) with those ends.
+TEST(Approach, StartsAsTheFormula26AndStopsAtRestWithZeroAcceleration) {
   const Eigen::VectorXd q0 = vec({0.4, -0.2}), qa = vec({0.6, -0.5});
   const double T = 0.8;
   const Eigen::VectorXd delta = qa - q0;
@@ -266,13 +269,28 @@ TEST(Approach, StartsWithFiveQuartersSpeedAndZeroAcceleration) {
   EXPECT_LT(s.qdd.cwiseAbs().maxCoeff(), 1e-14);  // not α₀ = 4ω₀/T as the text claims
   EXPECT_LT(max_abs_diff(e.q, qa), 1e-14);
   EXPECT_LT(e.qd.cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_LT(max_abs_diff(e.qdd, -5.0 / (T * T) * delta), 1e-13);  // stops decelerating
-  // (27) and (28) hold as printed inside the phase: q̇ = ω₀(1−τ⁴), q̈ = −α₀τ³, α₀ = 4ω₀/T.
-  for (double x : {0.25, 0.5, 0.9}) {
+  EXPECT_LT(e.qdd.cwiseAbs().maxCoeff(), 1e-13);  // (26) has −5Δ/T² here
+  // q̇ = (Δ/T)(1 − τ)²(5/4 + 5τ/2 + 45τ²/4): the sign of Δ throughout (monotone in position),
+  // at most 1.19 × the start speed, and from τ = 0.4 on falling to rest.
+  double peak = 0.0, previous = 1e300;
+  for (int i = 0; i <= 200; ++i) {
+    const double x = i / 200.0;
     const JointSample m = p.evaluate(x * T);
-    EXPECT_LT(max_abs_diff(m.qd, w0 * (1 - std::pow(x, 4))), 1e-14);
-    EXPECT_LT(max_abs_diff(m.qdd, -(4.0 / T) * w0 * std::pow(x, 3)), 1e-13);
+    const double f = (1 - x) * (1 - x) * (1.25 + 2.5 * x + 11.25 * x * x);
+    EXPECT_LT(max_abs_diff(m.qd, delta * (f / T)), 1e-13);
+    EXPECT_GE(m.qd[0] * delta[0], -1e-15);
+    EXPECT_GE(m.qd[1] * delta[1], -1e-15);
+    peak = std::max(peak, std::abs(m.qd[1]));
+    if (x >= 0.4) {
+      EXPECT_LE(std::abs(m.qd[1]), previous + 1e-15);
+      previous = std::abs(m.qd[1]);
+    }
   }
+  EXPECT_LT(peak, 1.19 * std::abs(w0[1]));
+  // It is the direct movement (22) from (26)'s start state to rest.
+  const Phase d = Phase::direct(s, JointState::at_rest(qa), T);
+  for (double x : {0.1, 0.37, 0.8})
+    EXPECT_LT(max_abs_diff(d.evaluate(x * T).q, p.evaluate(x * T).q), 1e-14);
 }
 
 TEST(Retreat, EndsWithTenThirdsSpeedAndTwentyThirdsAcceleration) {
@@ -373,8 +391,12 @@ TEST(HandOff, ADirectTransportFromRestIntoTheApproachIsContinuous) {
   EXPECT_LT(max_abs_diff(end.q, start.q), 1e-9);
   EXPECT_LT(max_abs_diff(end.qd, start.qd), 1e-9);
   EXPECT_LT(max_abs_diff(end.qdd, start.qdd), 1e-9);
-  // Handing over the paper's "α₀ = 4ω₀/T" instead would leave a jump of that size.
+  // Handing over an acceleration of the paper's "α₀ = 4ω₀/T" would leave a jump of that size.
   EXPECT_GT((4.0 / 0.4 * start.qd - end.qdd).cwiseAbs().maxCoeff(), 1.0);
+  // The whole movement ends at rest: q̇ = q̈ = 0 at the grasp.
+  const JointState stop = approach.end_state();
+  EXPECT_LT(stop.qd.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT(stop.qdd.cwiseAbs().maxCoeff(), 1e-12);
 }
 
 // ------------------------------------------------------------------- sampling, errors

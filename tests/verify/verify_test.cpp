@@ -108,10 +108,11 @@ TEST(VerifyExamples, PickPlaceReportsItsGraspContactsAsIntended) {
   ASSERT_NE(contact(pick.phases[2], "held"), nullptr);
   // The carried object leaves the obstacle rows while it is held.
   for (const ObstacleDistance& d : pick.phases[2].distances) EXPECT_NE(d.obstacle, "bottle");
-  // The stop at the grasp: the acceleration changes there, allowed.
+  // The stop at the grasp: the arm arrives and leaves at rest, velocity and acceleration 0.
   const Jump& entry = pick.phases[2].entry;
   EXPECT_EQ(entry.stop, "grasp");
-  EXPECT_GT(entry.acceleration, 1e-3);
+  EXPECT_LT(entry.rest_velocity, 1e-12);
+  EXPECT_LT(entry.rest_acceleration, 1e-12);
   EXPECT_LT(entry.position, 1e-12);
   EXPECT_FALSE(entry.violation);
   // The place sets it down, releases it, and it is an obstacle again afterwards.
@@ -170,10 +171,64 @@ TEST(VerifyExamples, DrinkPickIsClean) {
       if (c.reason == "grasp") {
         EXPECT_GT(c.reference, 0.0) << c.part;
       }
-  // The task ends in the retreat's motion: a stop the task asks for, allowed.
+  // The task ends at rest: its last retreat is the rest-to-rest direct movement.
   EXPECT_EQ(r.task_end.stop, "task end");
-  EXPECT_GT(r.task_end.velocity, 1e-3);
+  EXPECT_LT(r.task_end.rest_velocity, 1e-12);
+  EXPECT_LT(r.task_end.rest_acceleration, 1e-12);
   EXPECT_FALSE(r.task_end.violation);
+  EXPECT_TRUE(p.plan.movements.back().retreat_ends_at_rest);
+}
+
+// Regression: the approach was the paper's (26), which stops with q̈ = −5Δ/T² (0.167 rad/s² at
+// the drink's grasp), and the task ended in the last retreat's (29) motion (0.265 rad/s); verify
+// allowed both. A stop that is not at rest, and a task that ends moving, are violations now.
+TEST(VerifyFaults, AStopOrATaskEndNotAtRestIsAViolation) {
+  const Planned& base = planned("drink_pick");
+  ASSERT_TRUE(base.plan.ok());
+  {
+    // The approach replaced by (26): same ends, q̈(T) = −5Δ/T².
+    Planned p = base;
+    PhaseResult& app = p.plan.movements[0].phases[1];
+    ASSERT_EQ(app.name, "approach");
+    const Phase& a = app.trajectory;
+    const double T = a.duration();
+    const Eigen::VectorXd delta = a.target_position() - a.start_position();
+    const JointState start = a.start_state();
+    const JointState end{a.target_position(), Eigen::VectorXd::Zero(delta.size()), -5.0 / (T * T) * delta};
+    const JointState start26{start.q, 1.25 / T * delta, Eigen::VectorXd::Zero(delta.size())};
+    app.trajectory = Phase::direct(start26, end, T);
+    // Keep the transport's hand-over continuous so that only the stop is at fault.
+    PhaseResult& tran = p.plan.movements[0].phases[0];
+    tran.trajectory = Phase::direct(tran.trajectory.start_state(), start26, tran.trajectory.duration());
+    const VerifyReport r = verify_plan(p.problem, p.plan);
+    const Jump& grasp = r.movements[0].phases[2].entry;
+    EXPECT_EQ(grasp.stop, "grasp");
+    EXPECT_TRUE(grasp.violation);
+    EXPECT_NEAR(grasp.rest_acceleration, (5.0 / (T * T) * delta).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_FALSE(r.movements[0].phases[1].entry.violation);
+    EXPECT_FALSE(r.clean());
+    bool named = false;
+    for (const std::string& v : r.violations()) named |= v.find("stop (grasp)") != std::string::npos;
+    EXPECT_TRUE(named) << joined(r.violations());
+  }
+  {
+    // The last retreat as (29): the task ends moving.
+    Planned p = base;
+    PhaseResult& ret = p.plan.movements[0].phases.back();
+    ASSERT_EQ(ret.name, "retreat");
+    ret.trajectory = Phase::retreat(ret.trajectory.start_position(), ret.trajectory.target_position(),
+                                    ret.trajectory.duration());
+    VerifyReport r = verify_plan(p.problem, p.plan);
+    EXPECT_TRUE(r.task_end.violation);
+    EXPECT_GT(r.task_end.rest_velocity, 1e-3);
+    EXPECT_FALSE(r.clean());
+    // Unless the scenario asks for a hand-over at the end: then only continuity is checked.
+    p.problem.settings.hand_over_at_end = true;
+    r = verify_plan(p.problem, p.plan);
+    EXPECT_EQ(r.task_end.stop, "hand-over");
+    EXPECT_FALSE(r.task_end.violation);
+    for (const std::string& v : r.violations()) EXPECT_EQ(v.find("task end"), std::string::npos) << v;
+  }
 }
 
 TEST(VerifyExamples, WithoutApproachesAndRetreatsTheContactWindowsMoveToTheTransports) {

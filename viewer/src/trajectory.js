@@ -58,9 +58,11 @@ function quinticCoefficients(phase) {
       }
       case 'back_and_forth':
         break;
-      case 'approach':
+      case 'approach':  // (26)'s start, a smooth stop: Δ(5τ/4 + 5τ³/2 − 5τ⁴ + 9τ⁵/4)
         c[1][k] = 1.25 * delta;
-        c[5][k] = -0.25 * delta;
+        c[3][k] = 2.5 * delta;
+        c[4][k] = -5 * delta;
+        c[5][k] = 2.25 * delta;
         break;
       case 'retreat':
         c[4][k] = (5 / 3) * delta;

@@ -117,7 +117,12 @@ class BouncePostureProblem : public NlpProblem {
 
   // --- NlpProblem
   int num_variables() const override { return spec_.variables.variables(); }
-  int num_constraints() const override { return static_cast<int>(working_.size()); }
+  /// The working clearance rows first, then one upright row per interior sample when the
+  /// held object is kept upright (ClearanceSet::upright()).
+  int num_constraints() const override {
+    return clearance_rows() + static_cast<int>(upright_samples_.size());
+  }
+  int clearance_rows() const { return static_cast<int>(working_.size()); }
   void bounds(Eigen::Ref<Eigen::VectorXd> x_lower, Eigen::Ref<Eigen::VectorXd> x_upper,
               Eigen::Ref<Eigen::VectorXd> g_lower,
               Eigen::Ref<Eigen::VectorXd> g_upper) const override;
@@ -176,6 +181,10 @@ class BouncePostureProblem : public NlpProblem {
   double displacement_bound(int sample, int sphere) const;
   /// Clearance of pair `pair` at `sample` on the direct movement (m).
   double direct_clearance(int sample, int pair) const;
+  /// The samples with an upright row (the interior ones, when the set has an upright
+  /// constraint), and the rows' values u_z − cos(f·max_tilt) at y (≥ 0 where they hold).
+  const std::vector<int>& upright_samples() const { return upright_samples_; }
+  Eigen::VectorXd upright_values(const Eigen::VectorXd& y) const;
 
   // --- Helpers
   Eigen::VectorXd bounce_posture(const Eigen::VectorXd& y) const {
@@ -216,6 +225,8 @@ class BouncePostureProblem : public NlpProblem {
   std::vector<int> working_;
   // Per pair: the variables its Jacobian row can depend on (structural non-zeros).
   std::vector<std::vector<int>> pair_columns_;
+  std::vector<int> upright_samples_;  // samples with an upright row
+  std::vector<int> upright_columns_;  // the variables that turn the palm
 
   // Cache of the current point.
   Eigen::VectorXd y_, theta_b_;

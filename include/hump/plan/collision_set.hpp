@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,9 +57,37 @@ std::vector<Obstacle> scene_obstacles(const Scene& scene, const RobotModel& robo
                                       const std::string& target_object,
                                       bool include_target);
 
+/// A held object kept upright (a drink that must not spill): the object's axis, fixed in the
+/// palm frame, stays within `max_tilt` of world up (+z). As a constraint of the NLPs,
+/// c(q) = u_z(q) − cos(f·max_tilt) ≥ 0 with u = R_WP(q)·axis_P and f = kUprightNlpFraction:
+/// smooth, with dc/dq the z row of the axis Jacobian. The NLPs keep 5 % of the cone in hand
+/// for what happens between their samples; the dense check allows the whole cone.
+inline constexpr double kUprightNlpFraction = 0.95;
+
+struct UprightConstraint {
+  std::string object;                               ///< the held object, for messages
+  Eigen::Vector3d axis_P = Eigen::Vector3d::UnitZ();  ///< unit, in the palm frame
+  double max_tilt = 0.0;                            ///< rad, in (0, π/2]
+  int frame = 0;                                    ///< the palm frame's index
+};
+
 class ClearanceSet {
  public:
   ClearanceSet(std::vector<CollisionSphere> spheres, std::vector<Obstacle> obstacles);
+  /// The same spheres, obstacles and upright constraint, with no pairs (to add a subset to).
+  ClearanceSet without_pairs() const;
+
+  /// The upright constraint of a held object, if the set has one; the NLPs and the dense
+  /// check enforce it with the clearances.
+  void set_upright(std::optional<UprightConstraint> upright) { upright_ = std::move(upright); }
+  const std::optional<UprightConstraint>& upright() const { return upright_; }
+  /// Tilt of the held object's axis from world up at the posture of `data` (rad); 0 without
+  /// an upright constraint.
+  double tilt(const KinematicsData& data) const;
+  /// c = u_z − cos(max_tilt) and dc/dq (1 × dof) at the posture of `data`. Requires upright().
+  double upright_value(const KinematicsData& data) const;
+  void upright_gradient(const Kinematics& kin, const KinematicsData& data,
+                        Eigen::Ref<Eigen::RowVectorXd> row) const;
 
   /// Adds every sphere × every obstacle of the given kind with this clearance; spheres whose
   /// link is in `skip_links` are left out (e.g. the hand against the object it grasps).
@@ -94,6 +123,7 @@ class ClearanceSet {
   std::vector<CollisionSphere> spheres_;
   std::vector<Obstacle> obstacles_;
   std::vector<ClearancePair> pairs_;
+  std::optional<UprightConstraint> upright_;
 };
 
 }  // namespace hump

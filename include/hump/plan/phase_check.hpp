@@ -17,10 +17,17 @@ struct PhaseCheck {
   double min_clearance = 1e300;  ///< smallest g over samples and active pairs (m)
   std::string min_pair;          ///< the pair where it occurred
   double min_time = 0.0;         ///< s from the phase start
+  /// With an upright constraint (ClearanceSet::upright()): the held object's largest tilt
+  /// from world up (rad), bounded between the samples, and when (s from the phase start).
+  double max_tilt = 0.0;
+  double max_tilt_time = 0.0;
   std::string reason;            ///< empty when ok
 };
 
 /// Samples `phase` at steps·factor + 1 instants; a pair counts where τ ≤ its active_until.
+/// A held object kept upright may not tilt past its max_tilt at a sample or between two: the
+/// tilt θ of a unit axis u changes no faster than |u̇|, so on an interval of length h it stays
+/// below (θ_a + θ_b + h·max(|u̇_a|, |u̇_b|))/2.
 /// Joint limits are checked against [q_min, q_max] with `limit_slack` (rad) tolerance, at the
 /// samples and between them (an interval near a limit is bounded by Taylor polynomials with
 /// the phase's largest jerk from both of its ends). `screen_pairs` skips the pairs that

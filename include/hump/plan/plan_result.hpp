@@ -42,6 +42,16 @@ struct PhaseResult {
   bool bounce_used = false;   ///< a back-and-forth term was needed (direct movement collided)
   double min_clearance = 0.0;  ///< smallest g over the dense check (m, ≥ 0 when it passed)
   std::string min_clearance_pair;  ///< which sphere/obstacle pair it was
+  /// Largest tilt of a held object kept upright, over the dense check and bounded between its
+  /// samples (rad); 0 when the phase carries none.
+  double held_tilt = 0.0;
+};
+
+/// A held object kept upright during a movement (GraspSpec::keep_upright).
+struct TiltRecord {
+  std::string object;
+  double allowed = 0.0;  ///< its max_tilt (rad)
+  double largest = 0.0;  ///< the largest PhaseResult::held_tilt over the movement (rad)
 };
 
 struct MovementResult {
@@ -63,9 +73,12 @@ struct MovementResult {
   /// The same over every phase, retreat included.
   Measures measures_all_phases;
   JointState end_state;    ///< where the next movement starts
-  /// The retreat is the rest-to-rest direct movement (22), not (29): the next movement could
-  /// not take over (29)'s end velocity (planner.cpp, handoff_overshoot).
+  /// The retreat is the rest-to-rest direct movement (22), not (29): the task ends with it
+  /// (PlannerSettings::hand_over_at_end), or the next movement could not take over (29)'s end
+  /// velocity (planner.cpp, handoff_overshoot).
   bool retreat_ends_at_rest = false;
+  /// The upright object this movement carries, if any, and how far it tilted.
+  std::optional<TiltRecord> tilt;
 };
 
 struct Plan {

@@ -27,6 +27,13 @@ struct LinearMotion {
   double distance = 0.0;
 };
 
+/// A held object kept upright: its axis `axis_O` (a unit vector in the object's frame) stays
+/// within `max_tilt` of world up (+z) while the hand carries it.
+struct KeepUpright {
+  Eigen::Vector3d axis_O = Eigen::Vector3d::UnitZ();
+  double max_tilt = 0.0;  ///< rad, in (0, π/2]
+};
+
 /// One movement of a task.
 ///   move:  the hand to `target` (a target's pose, palm frame = target frame) or the arm to
 ///          `posture`; hand posture `hand` if given, else unchanged.
@@ -47,7 +54,11 @@ struct MovementSpec {
   bool avoid_obstacles = true;
   /// Per-movement override of the obstacle clearance (m); settings' value if empty.
   std::optional<double> obstacle_clearance;
+  /// The held object kept upright while this movement carries it (a pick's retreat, a place's
+  /// transport and approach, a move's transport).
+  std::optional<KeepUpright> keep_upright;
 };
+
 
 /// How the hand holds an object: the grasp frame G in the object frame O. The palm frame P
 /// is G moved back along its z by the palm-to-object distance of the grasp.

@@ -48,6 +48,10 @@ struct PlannerSettings {
   /// A transport that inherits a retreat's end velocity may overshoot a joint's range by at
   /// most this much (rad) beyond the same movement from rest; else the retreat ends at rest.
   double handoff_overshoot = std::numbers::pi / 180.0;
+  /// The task's last movement ends at rest (q̇ = q̈ = 0): its retreat is the rest-to-rest
+  /// direct movement (22). True hands (29)'s end velocity over instead, for a caller that
+  /// plans the next movement itself.
+  bool hand_over_at_end = false;
   /// Dense check after planning: samples per planner step (≥ 10).
   int dense_check_factor = 10;
   /// Solver settings per NLP kind (the original's IPOPT: tol 1e-6 / 1e-3, acceptable 1e-3 /

@@ -57,6 +57,8 @@ struct TargetClearanceSpec {
   bool held_on_support = false;
   /// Per-movement override of settings.obstacle_clearance (m).
   std::optional<double> obstacle_clearance;
+  /// The held object's upright constraint (ClearanceSet::upright()), if it has one.
+  std::optional<UprightConstraint> held_upright;
 };
 
 /// The robot's covering spheres (+ held spheres) against the scene's objects and the robot's
@@ -74,6 +76,10 @@ struct TargetPostureCheck {
   double min_clearance = 0.0;      ///< smallest g = d − r − ζ over the pairs (m); +∞ if none
   int min_clearance_pair = -1;     ///< its pair index, −1 if none
   double limit_violation = 0.0;    ///< largest excursion past the shrunk joint limits (rad)
+  /// The held object's tilt from world up (rad) and how far it exceeds its max_tilt (rad, ≥ 0);
+  /// 0 without an upright constraint.
+  double tilt = 0.0;
+  double tilt_excess = 0.0;
 };
 
 /// Problem (8)–(11) over the n arm joints (rad); the hand posture is a fixed parameter.
@@ -81,6 +87,7 @@ struct TargetPostureCheck {
 ///   rows 0–2 (9):   −tol_p/√3 ≤ (p_P(θ) − p*)_i ≤ tol_p/√3                   (m)
 ///   row 3 (9):      ‖x_H(θ) − x_t‖² + ‖z_H(θ) − z_t‖² ≤ tol_o                (dimensionless)
 ///   rows 4… (10):   g_k(θ) = d_k − r_k − ζ_k ≥ margin, one per clearance pair (m)
+///   last row:       u_z(θ) − cos(max_tilt) ≥ 0 when the held object is kept upright
 ///   bounds (11):    q_min + margin ≤ θ ≤ q_max − margin                      (rad)
 /// The box on the position error keeps ‖p_P − p*‖ ≤ tol_p. Jacobian rows are dense over the
 /// arm joints. Kinematics are computed once per new_point; constraint values and Jacobians on
@@ -100,7 +107,13 @@ class TargetPostureProblem final : public NlpProblem {
                        ClearanceSet clearances, const PlannerSettings& settings);
 
   int num_variables() const override { return n_; }
-  int num_constraints() const override { return kFirstClearanceRow + clearances_.size(); }
+  int num_constraints() const override {
+    return kFirstClearanceRow + clearances_.size() + (clearances_.upright() ? 1 : 0);
+  }
+  /// The upright row's index, −1 without one.
+  int upright_row() const {
+    return clearances_.upright() ? kFirstClearanceRow + clearances_.size() : -1;
+  }
   void bounds(Eigen::Ref<Eigen::VectorXd> x_lower, Eigen::Ref<Eigen::VectorXd> x_upper,
               Eigen::Ref<Eigen::VectorXd> g_lower,
               Eigen::Ref<Eigen::VectorXd> g_upper) const override;

@@ -1,7 +1,8 @@
 // The closed-form phases of a movement (hump-paper.md, "Trajectory selection" and sections
 // 5.2–5.4): direct (22), back-and-forth (14), composite (23), approach (26), retreat (29).
 // Each is an exact function of t ∈ [0, T] with exact first, second and third derivatives
-// (derived here, not copied from the paper's (24)/(25): see docs/trajectory.md).
+// (derived here, not copied from the paper's (24)/(25): see docs/trajectory.md). The
+// approach starts as (26) but, unlike it, stops at rest with zero acceleration.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,7 +17,7 @@ enum class PhaseKind {
   kDirect,        ///< (12)+(22): quintic with position, velocity, acceleration BCs
   kBackAndForth,  ///< θ₀ + (14): out to the bounce posture and back, zero at both ends
   kComposite,     ///< (23) = (22) + (14): the transport phase
-  kApproach,      ///< (26): starts at 5Δ/(4T) rad/s, zero acceleration; stops at T
+  kApproach,      ///< starts as (26), 5Δ/(4T) rad/s and zero acceleration; stops at rest
   kRetreat,       ///< (29): starts at rest; ends at 10Δ/(3T) rad/s, 20Δ/(3T²) rad/s²
 };
 
@@ -49,8 +50,10 @@ class Phase {
   static Phase composite(const JointState& start, const JointState& target, const Bounce& bounce,
                          double duration);
 
-  /// Approach direct movement (26) from q0 to q_app: q̇(0) = 5(q_app − q0)/(4T),
-  /// q̈(0) = 0, q̇(T) = 0, q̈(T) = −5(q_app − q0)/T².
+  /// Approach direct movement from q0 to q_app. The paper's (26) stops with q̈(T) = −5Δ/T², an
+  /// acceleration jump at the grasp; this one keeps (26)'s start, the transport's hand-over,
+  /// and stops at rest: q̇(0) = 5Δ/(4T), q̈(0) = 0, q̇(T) = q̈(T) = 0 — the quintic
+  /// θ₀ + Δ(5τ/4 + 5τ³/2 − 5τ⁴ + 9τ⁵/4) (Δ = q_app − q0; docs/trajectory.md).
   static Phase approach(const Eigen::VectorXd& q0, const Eigen::VectorXd& q_app, double duration);
 
   /// Retreat direct movement (29) from q0 to q_ret: q̇(0) = q̈(0) = 0,

@@ -33,6 +33,10 @@ struct VerifyOptions {
   double position_jump = 1e-9;
   double velocity_jump = 1e-9;
   double acceleration_jump = 1e-8;
+  /// At a stop (grasp, release, the task's end) the arm is at rest on both sides: largest
+  /// |q̇| (rad/s) and |q̈| (rad/s²) allowed there, per joint.
+  double stop_velocity = 1e-9;
+  double stop_acceleration = 1e-8;
   /// Added to the scenario's position_tolerance (m) and orientation_tolerance (the planner's
   /// ‖x_H − x_t‖² + ‖z_H − z_t‖²) when judging a phase's final palm pose.
   double position_slack_pose = 1e-6;
@@ -50,6 +54,18 @@ struct VerifyOptions {
   /// Deepest overlap an intended contact may have at its instant (m): a grasp squeezes, it
   /// does not pass through.
   double max_contact_depth = 0.005;
+  /// Slack on a held object's max_tilt (rad) where the scenario keeps it upright.
+  double tilt_slack = 1e-9;
+};
+
+/// A held object kept upright (the scenario's keep_upright) during a phase: its largest tilt
+/// from world up over the samples, on the true geometry's object pose.
+struct TiltCheck {
+  std::string object;
+  double allowed = 0.0;  ///< max_tilt (rad)
+  double largest = 0.0;  ///< rad
+  double time = 0.0;     ///< s, task time of the largest
+  bool violation = false;  ///< largest > allowed + tilt_slack
 };
 
 /// The smallest distance over a phase between the robot (with what it carries) and one
@@ -108,9 +124,14 @@ struct Jump {
   /// Start time of the phase minus the end of the previous one (s): 0 on a continuous time
   /// axis; more than 1e-9 s either way is a violation.
   double time_gap = 0.0;
-  /// A deliberate stop where velocity and acceleration may change: "grasp", "release",
-  /// "task end"; empty elsewhere.
+  /// A deliberate stop: "grasp", "release", "task end"; empty elsewhere. The arm must be at
+  /// rest there (VerifyOptions::stop_velocity, stop_acceleration). "hand-over" at the task's
+  /// end when the scenario asks for one (settings.hand_over_at_end): a continuity check.
   std::string stop;
+  /// Largest |q̇| (rad/s) and |q̈| (rad/s²) over the joints on either side of the boundary,
+  /// with their joints: 0 at a stop that is reached and left at rest.
+  double rest_velocity = 0.0, rest_acceleration = 0.0;
+  int rest_velocity_joint = -1, rest_acceleration_joint = -1;
   bool violation = false;
 };
 
@@ -137,6 +158,7 @@ struct PhaseReport {
   std::vector<LimitViolation> limits;
   double peak_velocity_ratio = 0.0;      ///< max_k,t |q̇_k| / ω_max,k
   double peak_acceleration_ratio = 0.0;  ///< max_k,t |q̈_k| / α_max,k
+  std::optional<TiltCheck> tilt;         ///< when the carried object is kept upright
   PoseCheck pose;
   bool clean() const;
 };
@@ -155,7 +177,7 @@ struct VerifyReport {
   std::string scenario;  ///< Problem::source
   VerifyOptions options;
   std::vector<MovementReport> movements;
-  Jump task_end;          ///< last phase → rest
+  Jump task_end;          ///< last phase → rest (or the hand-over the scenario asks for)
   long long samples = 0;  ///< instants checked over the whole plan
   double verify_ms = 0.0; ///< wall clock of verify_plan
   /// Every check passed.
