@@ -14,6 +14,7 @@ find_program(HUMP_CHROMIUM NAMES chromium chromium-browser)
 set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
 set(results "${out}/drink_pick.json:${out}/pick_place_move.json")
+set(failed "${out}/T2O4TN.json")  # a result whose last movement failed
 if(NOT HUMP_NODE OR NOT HUMP_CHROMIUM)
   # Fail visibly rather than skip: CI must not pass without the browser tests.
   add_test(NAME viewer_browser_tools
@@ -34,11 +35,12 @@ add_test(NAME viewer_js_unit
           tests/unit/result.test.mjs
   WORKING_DIRECTORY ${viewer_dir})
 set_tests_properties(viewer_js_unit PROPERTIES FIXTURES_REQUIRED viewer_results
-  LABELS "unit;browser" TIMEOUT 300 ENVIRONMENT "HUMP_TEST_RESULTS=${results}")
+  LABELS "unit;browser" TIMEOUT 300
+  ENVIRONMENT "HUMP_TEST_RESULTS=${results};HUMP_TEST_FAILED=${failed}")
 
 add_test(NAME viewer_browser
   COMMAND ${HUMP_NODE} --test tests/browser/viewer.test.mjs
   WORKING_DIRECTORY ${viewer_dir})
 set_tests_properties(viewer_browser PROPERTIES FIXTURES_REQUIRED viewer_results
   LABELS "unit;browser" TIMEOUT 600
-  ENVIRONMENT "HUMP_CLI=$<TARGET_FILE:hump_cli>;HUMP_TEST_RESULTS=${results};HUMP_TEST_DIR=${out}/browser;HUMP_CHROMIUM=${HUMP_CHROMIUM}")
+  ENVIRONMENT "HUMP_CLI=$<TARGET_FILE:hump_cli>;HUMP_TEST_RESULTS=${results};HUMP_TEST_FAILED=${failed};HUMP_TEST_DIR=${out}/browser;HUMP_CHROMIUM=${HUMP_CHROMIUM}")

@@ -7,3 +7,11 @@ foreach(name drink_pick pick_place_move)
     message(FATAL_ERROR "hump plan ${name}.yaml exited with ${code}")
   endif()
 endforeach()
+# A failed movement: the obstacle study's T2O4TN (avoidance off) picks the bottle, then its place
+# fails the dense check behind the tall obstacle (exit 3, the result written all the same).
+execute_process(
+  COMMAND ${HUMP} plan ${SOURCE}/examples/scenarios/obstacle_study/T2O4TN.yaml -o ${OUT}/T2O4TN.json -q
+  RESULT_VARIABLE code)
+if(NOT code EQUAL 3)
+  message(FATAL_ERROR "hump plan T2O4TN.yaml exited with ${code}, expected 3 (its place fails)")
+endif()

@@ -54,6 +54,8 @@ class App {
     this.plot = new Plot($('plot'), (t) => this.seek(t, true));
     this.events = graspEvents(result);
     this.stops = this.timeline.stops();
+    // The planner stops at the first failure: a failed movement is the last one, without phases.
+    this.failed = result.movements.findIndex((m) => m.status !== 'ok');
     this.speed = 1;
     this.playing = false;
     this.time = 0;
@@ -68,6 +70,7 @@ class App {
     select.add(new Option(`whole task (${result.movements.length} movements)`, 'all'));
     result.movements.forEach((m, i) =>
       select.add(new Option(`${i}: ${m.name} (${m.type}${m.status === 'ok' ? '' : ', failed'})`, String(i))));
+    this.showStatus();
     this.setScope(scopeFromHash(result));
     this.last = performance.now();
     this.frame = requestAnimationFrame((now) => this.tick(now));
@@ -135,9 +138,17 @@ class App {
     const times = Array.from({ length: n + 1 }, (_, i) => this.t0 + ((this.t1 - this.t0) * i) / n);
     for (const b of bands) times.push(b.start, b.end);
     times.sort((a, b) => a - b);
-    const states = times.map((t) => timeline.at(t));
+    const states = times.map((t) => timeline.at(t, this.scope));
     let data;
-    if (!this.jointsPlot) {
+    if (!timeline.segmentsOf(this.scope).length) {
+      // Nothing moves: an empty plot that says why.
+      data = {
+        title: this.jointsPlot ? 'joint angles, rad' : 'hand (palm) speed, m/s',
+        curves: [],
+        dots: [{ color: '#111827', points: [] }],
+        message: this.noMotionMessage(),
+      };
+    } else if (!this.jointsPlot) {
       const speed = (q, qd) => palmSpeed(model, q, qd);
       data = {
         title: 'hand (palm) speed, m/s',
@@ -170,7 +181,18 @@ class App {
     const samples = sampleCount(result, this.scope);
     $('plot').dataset.samples = String(samples);
     $('plot').dataset.mode = this.jointsPlot ? 'joints' : 'speed';
+    $('plot').dataset.message = data.message || '';
     api.counts = { resultSamples: sampleCount(result), plotSamples: samples, plotDots: data.dots[0].points.length };
+  }
+
+  // Why the plot of the shown scope is empty.
+  noMotionMessage() {
+    const mi = this.scope ?? (this.failed >= 0 ? this.failed : null);
+    const m = mi === null ? null : this.result.movements[mi];
+    if (!m || m.status === 'ok') return 'no planned phases';
+    const f = m.failure || {};
+    return `no motion: ${m.name} failed${f.phase ? ` in its ${f.phase}` : ''}` +
+      `${f.nlp ? ` (${f.nlp})` : ''}, and the planner returns no phase of a failed movement`;
   }
 
   seek(t, pause) {
@@ -188,7 +210,7 @@ class App {
 
   show() {
     const t = this.time;
-    const state = this.timeline.at(t);
+    const state = this.timeline.at(t, this.scope);
     const seg = state.segment;
     const bounce = seg && seg.data.bounce ? seg.data.bounce.q : this.movementBounce(seg);
     this.view.update(t, state.q, bounce);
@@ -201,6 +223,7 @@ class App {
     this.plot.setCursor(t);
     this.showInfo(t, state);
     api.time = t;
+    api.q = state.q;
   }
 
   // The bounce of the movement's phase that has one, so the ghost stays up for the movement.
@@ -213,23 +236,40 @@ class App {
   showInfo(t, state) {
     const seg = state.segment;
     const info = $('info');
-    if (!seg) {
+    // The movement shown: the phase's, else the chosen one (a failed movement has no phases),
+    // else, for the whole task with nothing planned, the failed one.
+    const mi = seg ? seg.movement : this.scope ?? (this.failed >= 0 ? this.failed : null);
+    if (mi === null) {
       info.textContent = 'no planned phases';
       return;
     }
-    const m = this.result.movements[seg.movement];
-    const speed = palmSpeed(this.result.model, state.q, state.qd);
+    const m = this.result.movements[mi];
     const held = this.view.heldAt(t);
-    const ms = m.measures;
     const rows = [
-      ['movement', `${seg.movement}: ${m.name} (${m.type})`],
-      ['status', m.status === 'ok' ? 'ok' : `failed: ${m.failure?.reason ?? ''}`],
-      ['phase', `${seg.name} (${seg.data.kind}${seg.data.bounce_used ? ', bounce' : ''})`],
-      ['phase time', `${(t - seg.start).toFixed(2)} / ${seg.data.duration.toFixed(2)} s`],
-      ['hand speed', `${speed.toFixed(3)} m/s`],
-      ['holding', held.length ? held.join(', ') : '—'],
-      ['clearance', `${(1000 * seg.data.min_clearance).toFixed(1)} mm (${seg.data.min_clearance_pair})`],
+      ['movement', `${mi}: ${m.name} (${m.type})`],
+      ['status', m.status === 'ok' ? 'ok' : 'failed'],
     ];
+    if (m.status !== 'ok') {
+      const f = m.failure || {};
+      rows.push(['failed in', [f.phase, f.nlp].filter(Boolean).join(' · ') || '—'],
+        ['reason', f.reason || '—']);
+    }
+    if (seg) {
+      const speed = palmSpeed(this.result.model, state.q, state.qd);
+      rows.push(
+        ['phase', `${seg.name} (${seg.data.kind}${seg.data.bounce_used ? ', bounce' : ''})`],
+        ['phase time', `${(t - seg.start).toFixed(2)} / ${seg.data.duration.toFixed(2)} s`],
+        ['hand speed', `${speed.toFixed(3)} m/s`],
+        ['holding', held.length ? held.join(', ') : '—'],
+        // The planner's g: distance less the required clearance, not the distance itself.
+        ['clearance', `${(1000 * seg.data.min_clearance).toFixed(1)} mm margin above the required ` +
+          `clearance (${seg.data.min_clearance_pair})`],
+      );
+    } else {
+      rows.push(['phase', 'none planned: the arm stays where the planned phases end'],
+        ['holding', held.length ? held.join(', ') : '—']);
+    }
+    const ms = m.measures;
     if (ms) rows.push(['NJS · NMU', `${fmt(ms.njs)} · ${ms.nmu}`], ['duration', `${fmt(ms.duration)} s`]);
     info.innerHTML = '';
     const dl = document.createElement('dl');
@@ -238,10 +278,24 @@ class App {
       dt.textContent = k;
       const dd = document.createElement('dd');
       dd.textContent = v;
+      if (k === 'status' && v !== 'ok') dd.className = 'failed';
       dl.append(dt, dd);
     }
     info.append(dl);
-    $('status').textContent = this.result.status === 'ok' ? '' : 'plan failed: see the last movement';
+  }
+
+  // The bar's note on a failed plan, linking the failed movement.
+  showStatus() {
+    const box = $('status');
+    if (this.failed < 0) {
+      box.textContent = '';
+      return;
+    }
+    const m = this.result.movements[this.failed];
+    const a = document.createElement('a');
+    a.href = `#movement=${this.failed}`;
+    a.textContent = `movement ${this.failed} (${m.name})`;
+    box.replaceChildren('plan failed at ', a);
   }
 
   tick(now) {

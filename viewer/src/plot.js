@@ -33,7 +33,8 @@ export class Plot {
 
   /**
    * data: {range: [t0, t1], unit, title, curves: [{name, color, points: [[t, v]]}],
-   *        dots: [{color, points: [[t, v]]}], bands: [{start, end, name}], stops: [t], events: [{time, label}]}
+   *        dots: [{color, points: [[t, v]]}], bands: [{start, end, name}], stops: [t], events: [{time, label}],
+   *        message}: `message`, when set, is written across an otherwise empty plot.
    */
   setData(data) {
     this.data = data;
@@ -145,6 +146,13 @@ export class Plot {
     g.setLineDash([]);
     g.fillStyle = '#7c2d12';
     for (const e of events || []) g.fillText(e.label, X(e.time) + 3, p.top + 2);
+    if (this.data.message) {
+      g.fillStyle = '#6b7280';
+      g.font = '13px system-ui, sans-serif';
+      g.textAlign = 'center';
+      g.textBaseline = 'middle';
+      g.fillText(this.data.message, p.left + pw / 2, p.top + ph / 2);
+    }
     // The cursor.
     g.strokeStyle = '#111827';
     g.lineWidth = 1.5;

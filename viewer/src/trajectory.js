@@ -144,30 +144,57 @@ export class Timeline {
     this.startPosture = result.start_posture;
   }
 
-  /** The segment playing at t: at a boundary the later one, past the end the last. */
-  locate(t) {
-    const segs = this.segments;
+  /** The segments of movement mi, or every segment when mi is null. */
+  segmentsOf(mi = null) {
+    return mi === null || mi === undefined ? this.segments : this.segments.filter((s) => s.movement === mi);
+  }
+
+  /**
+   * The segment playing at t among those of movement mi (every movement's when null): at a
+   * boundary the later one, past the end the last; null when there is none (a failed movement
+   * has no phases: the planner returns none of it).
+   */
+  locate(t, mi = null) {
+    const segs = this.segmentsOf(mi);
     if (!segs.length) return null;
     for (let i = segs.length - 1; i >= 0; --i) if (t >= segs[i].start) return segs[i];
     return segs[0];
   }
 
-  /** {q, qd, qdd, segment} at task time t (s). */
-  at(t) {
-    const seg = this.locate(t);
+  /**
+   * Where the arm rests before movement mi: the end posture of the last phase planned before
+   * it, or the task's start posture.
+   */
+  restBefore(mi) {
+    let last = null;
+    for (const s of this.segments) if (s.movement < mi) last = s;
+    return last ? last.data.target_state.q.slice() : this.startPosture.slice();
+  }
+
+  /**
+   * {q, qd, qdd, segment} at task time t (s), within movement mi when given. A movement without
+   * phases holds the posture it would have started from, at rest (segment null).
+   */
+  at(t, mi = null) {
+    const seg = this.locate(t, mi);
     if (!seg) {
-      const z = this.startPosture.map(() => 0);
-      return { q: this.startPosture.slice(), qd: z, qdd: z.slice(), segment: null };
+      const q = mi === null || mi === undefined ? this.startPosture.slice() : this.restBefore(mi);
+      return { q, qd: q.map(() => 0), qdd: q.map(() => 0), segment: null };
     }
     return { ...seg.fn.evaluate(t - seg.start), segment: seg };
   }
 
-  /** [start, end] (s) of movement mi, or of the task when mi is null. */
+  /**
+   * [start, end] (s) of movement mi, or of the task when mi is null. A movement without phases
+   * takes no time: it sits where the phases before it end.
+   */
   range(mi) {
     if (mi === null || mi === undefined) return [this.start, this.end];
-    const segs = this.segments.filter((s) => s.movement === mi);
-    if (!segs.length) return [this.start, this.start];
-    return [segs[0].start, segs[segs.length - 1].end];
+    const segs = this.segmentsOf(mi);
+    if (segs.length) return [segs[0].start, segs[segs.length - 1].end];
+    let t = this.start;
+    for (const s of this.segments) if (s.movement < mi) t = s.end;
+    return [t, t];
   }
 
   /**

@@ -2,7 +2,8 @@
 // pages are written by `hump view` from results of `hump plan` (CTest's fixture plans
 // examples/scenarios/drink_pick.yaml and pick_place_move.yaml; see tests/viewer/CMakeLists.txt).
 // Environment: HUMP_CLI (the hump binary), HUMP_TEST_RESULTS (':'-separated results, drink
-// first), HUMP_TEST_DIR (a scratch folder), HUMP_CHROMIUM (default /usr/bin/chromium).
+// first), HUMP_TEST_FAILED (a result whose last movement failed: T2O4TN), HUMP_TEST_DIR (a
+// scratch folder), HUMP_CHROMIUM (default /usr/bin/chromium).
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync, spawn } from 'node:child_process';
@@ -20,6 +21,7 @@ const env = (name, fallback) => {
 };
 const cli = env('HUMP_CLI');
 const [drinkResult, ppmResult] = env('HUMP_TEST_RESULTS').split(':');
+const failedResult = env('HUMP_TEST_FAILED');
 const scratch = resolve(env('HUMP_TEST_DIR'));
 const chromiumPath = env('HUMP_CHROMIUM', '/usr/bin/chromium');
 
@@ -157,6 +159,67 @@ test('play advances the time and pause stops it', { timeout: 60000 }, async () =
   await page.waitForTimeout(300);
   assert.equal(await page.evaluate(() => window.humpViewer.time), t);
   assert.deepEqual(errors, []);  // nothing went wrong while scrubbing and playing either
+});
+
+// The side panel as {label: value}.
+async function panel(page) {
+  return page.evaluate(() => {
+    const out = {};
+    for (const dt of document.querySelectorAll('#info dt')) out[dt.textContent] = dt.nextElementSibling.textContent;
+    return out;
+  });
+}
+
+test('the panel calls the clearance a margin above the required clearance', { timeout: 60000 }, async () => {
+  const { page } = drink;
+  await page.evaluate(() => window.humpViewer.setTime(1));
+  assert.match((await panel(page)).clearance, /^-?\d+\.\d mm margin above the required clearance \(.+ \/ .+\)$/);
+});
+
+test('a failed movement shows its failure, the arm at rest and an empty plot', { timeout: 60000 }, async () => {
+  const result = JSON.parse(readFileSync(failedResult, 'utf8'));
+  const mi = result.movements.findIndex((m) => m.status !== 'ok');
+  const m = result.movements[mi];
+  assert.ok(mi > 0 && m.phases.length === 0 && m.failure.reason, 'the fixture fails after a planned movement');
+  const dir = join(scratch, 'failed');
+  execFileSync(cli, ['view', failedResult, '-o', dir]);
+  const { page, errors } = await open(fileUrl(dir));
+  // The bar names the failed movement; the menu marks it.
+  assert.equal(await page.locator('#status').textContent(), `plan failed at movement ${mi} (${m.name})`);
+  const label = `${mi}: ${m.name} (${m.type}, failed)`;
+  assert.equal(await page.locator(`#scope option[value="${mi}"]`).textContent(), label);
+  // Picked as a user does, from the menu.
+  await page.locator('#scope').selectOption({ label });
+  assert.equal(await page.evaluate(() => window.humpViewer.scope), mi);
+  const rows = await panel(page);
+  assert.equal(rows.movement, `${mi}: ${m.name} (${m.type})`);
+  assert.equal(rows.status, 'failed');
+  assert.equal(rows['failed in'], [m.failure.phase, m.failure.nlp].filter(Boolean).join(' · '));
+  assert.equal(rows.reason, m.failure.reason);
+  assert.match(rows.reason, /clearance .+ \/ obstacle short by [\d.]+ mm/);  // the pair and the shortfall
+  assert.equal(rows.clearance, undefined);
+  // No motion: the movement takes no time where the planned phases end, at their last posture.
+  const last = result.movements[mi - 1].phases.at(-1);
+  const end = last.start_time + last.duration;
+  assert.deepEqual(await page.evaluate(() => window.humpViewer.range), [end, end]);
+  const q = await page.evaluate(() => window.humpViewer.q);
+  q.forEach((v, k) => assert.ok(Math.abs(v - last.target_state.q[k]) < 1e-12, `q${k + 1} ${v}`));
+  await page.locator('#play').click();
+  await page.waitForTimeout(300);
+  assert.deepEqual(await page.evaluate(() => window.humpViewer.q), q);
+  // An empty plot that says why.
+  const plot = page.locator('#plot');
+  assert.equal(await plot.getAttribute('data-samples'), '0');
+  assert.equal(await page.evaluate(() => window.humpViewer.counts.plotDots), 0);
+  assert.match(await plot.getAttribute('data-message'), new RegExp(`^no motion: ${m.name} failed in its ${m.failure.phase}`));
+  // The whole task, then the bar's link back to the failed movement.
+  await page.locator('#scope').selectOption('all');
+  assert.equal((await panel(page)).status, 'ok');
+  await page.locator('#status a').click();
+  await page.waitForFunction((i) => window.humpViewer.scope === i, mi);
+  assert.equal((await panel(page)).status, 'failed');
+  assert.deepEqual(errors, []);
+  await page.close();
 });
 
 test('a malformed result shows a readable error on the page', { timeout: 60000 }, async () => {

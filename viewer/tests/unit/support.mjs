@@ -30,3 +30,9 @@ export function random(seed) {
 export function distance(a, b) {
   return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }
+
+/** The result with a failed movement (HUMP_TEST_FAILED), or null when unset. */
+export function failedResult() {
+  const path = process.env.HUMP_TEST_FAILED;
+  return path ? JSON.parse(readFileSync(path, 'utf8')) : null;
+}

@@ -6,7 +6,7 @@ import {
   PhaseFunction, Timeline, backAndForthShape, graspEvents, motionAt, objectMotions,
 } from '../../src/trajectory.js';
 import { compose, forwardKinematics, poseFromJson } from '../../src/kinematics.js';
-import { distance, skipWithoutResults, testResults } from './support.mjs';
+import { distance, failedResult, skipWithoutResults, testResults } from './support.mjs';
 
 test('back-and-forth shape: ends at 0, passes 1 at t_b, derivatives agree', () => {
   for (const tb of [0.25, 0.3, 0.5, 0.62, 0.8]) {
@@ -104,3 +104,31 @@ test('a picked object rides with the palm and lands on the place target', { skip
   const landed = compose(placed, grasp);
   assert.ok(distance(landed.p, target.p) < 0.005, `grasp frame ${landed.p} vs target ${target.p}`);
 });
+
+test('a failed movement takes no time and holds the last planned posture at rest',
+  { skip: failedResult() ? false : 'HUMP_TEST_FAILED not set (CTest sets it; see docs/viewer.md)' }, () => {
+    const result = failedResult();
+    const failed = result.movements.findIndex((m) => m.status !== 'ok');
+    assert.ok(failed > 0, 'the fixture fails after a planned movement');
+    assert.equal(result.movements[failed].phases.length, 0);
+    const tl = new Timeline(result);
+    const before = tl.segments.filter((s) => s.movement < failed).at(-1);
+    // It sits where the planned phases end, for no time.
+    assert.deepEqual(tl.range(failed), [before.end, before.end]);
+    assert.equal(tl.locate(before.end, failed), null);
+    for (const t of [before.end, before.end + 1, 0]) {
+      const s = tl.at(t, failed);
+      assert.equal(s.segment, null);
+      assert.deepEqual(s.q, before.data.target_state.q);
+      assert.ok(s.qd.every((v) => v === 0) && s.qdd.every((v) => v === 0));
+    }
+    // Within a movement, its own end is its last phase (not the next movement's start).
+    const first = tl.segmentsOf(0);
+    assert.equal(tl.locate(first.at(-1).end, 0), first.at(-1));
+    // A failed first movement holds the start posture.
+    const none = structuredClone(result);
+    none.movements = [{ ...result.movements[failed], phases: [] }];
+    const empty = new Timeline(none);
+    assert.deepEqual(empty.range(0), [0, 0]);
+    assert.deepEqual(empty.at(0, 0).q, result.start_posture);
+  });
