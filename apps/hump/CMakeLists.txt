@@ -5,10 +5,17 @@ target_sources(hump_cli PRIVATE main.cpp cmd_demo.cpp cmd_metrics.cpp cmd_plan.c
 target_sources(hump_cli PRIVATE cmd_random.cpp)
 # `hump verify`: a result checked on the true geometry (docs/verify.md).
 target_sources(hump_cli PRIVATE cmd_verify.cpp)
-# `hump view`: the page bundle built by scripts/setup (viewer/dist; where: src/report/CMakeLists.txt).
+# `hump view`: the page bundle built by scripts/setup (viewer/dist of the data folder, found at run
+# time: include/hump/io/data_paths.hpp).
 target_sources(hump_cli PRIVATE cmd_view.cpp)
 # `hump experiments`: reruns the paper's experiments from examples/ (docs/experiments.md).
 target_sources(hump_cli PRIVATE cmd_experiments.cpp)
-target_compile_definitions(hump_cli PRIVATE HUMP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 # `hump bench`: hump side by side with the OMPL baselines (docs/bench.md).
 target_sources(hump_cli PRIVATE cmd_bench.cpp)
+
+# `cmake --install build --prefix PREFIX`: PREFIX/bin/hump and its data in PREFIX/share/hump
+# (robots/, examples/, viewer/dist when built), where hump looks for it next to its executable
+# (include/hump/io/data_paths.hpp).
+install(TARGETS hump_cli RUNTIME DESTINATION bin)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/examples DESTINATION share/hump)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/viewer/dist DESTINATION share/hump/viewer OPTIONAL)

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "hump/io/atomic_file.hpp"
+#include "hump/io/data_paths.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/planner.hpp"
@@ -22,7 +23,7 @@ namespace {
 struct ExperimentsArgs {
   std::string out;
   std::vector<std::string> only;
-  std::string examples = HUMP_EXAMPLES_DIR;
+  std::string examples;  ///< empty: examples/ of the data folder (io/data_paths.hpp)
   bool no_wall_clock = false;
   bool quiet = false;
 };
@@ -49,11 +50,12 @@ int run_experiments(const ExperimentsArgs& args) {
       return kExitFailure;
     }
   }
+  const fs::path examples = args.examples.empty() ? data_path("examples") : args.examples;
   std::vector<ExperimentSummary> rows;
   bool all_expected = true;
   for (const PaperExperiment& e : paper_experiments()) {
     if (!selected(e, args.only)) continue;
-    const std::string scenario = (fs::path(args.examples) / e.scenario).string();
+    const std::string scenario = (examples / e.scenario).string();
     const Problem problem = read_scenario_file(scenario);
     const Plan plan = plan_task(problem);
     ReportOptions options;
@@ -72,19 +74,17 @@ int run_experiments(const ExperimentsArgs& args) {
       std::cout << ", " << static_cast<long>(plan.solve_ms) << " ms\n";
     }
   }
-  // The comparison with the sampling-based planners, when the repository's page is there:
-  // its figure is copied next to the index (a page that moves keeps its figure).
-  std::optional<BenchmarksLink> benchmarks;
-  const fs::path docs = fs::path(args.examples) / ".." / "docs";
+  // The comparison with the sampling-based planners, when the repository's page is there (a
+  // source checkout): its figure is copied next to the index, which names the page without
+  // linking it, so that the folder links only inside itself and can be copied.
+  std::optional<BenchmarksSection> benchmarks;
+  const fs::path docs = examples / ".." / "docs";
   const fs::path figure = docs / "figures" / "bench_solve_times.svg";
   if (fs::exists(docs / "benchmarks.md") && fs::exists(figure)) {
     std::error_code ec;
     fs::copy_file(figure, fs::path(args.out) / figure.filename(),
                   fs::copy_options::overwrite_existing, ec);
-    if (!ec)
-      benchmarks = BenchmarksLink{
-          fs::relative(docs / "benchmarks.md", fs::absolute(args.out)).generic_string(),
-          figure.filename().string()};
+    if (!ec) benchmarks = BenchmarksSection{figure.filename().string()};
   }
   write_file_atomically(index.string(),
                         experiments_index_html(rows, !args.no_wall_clock, benchmarks));
@@ -107,7 +107,9 @@ Command add_experiments_command(CLI::App& root) {
                   "Run only this experiment (e.g. toy_vehicle, T2O4TY) or group (results, "
                   "obstacle_study); repeatable")
       ->check(CLI::IsMember(names));
-  sub->add_option("--examples", args->examples, "The examples folder with scenarios/ and scenes/")
+  sub->add_option("--examples", args->examples,
+                  "The examples folder with scenarios/ and scenes/ (default: examples/ of the "
+                  "data folder, HUMP_DATA_DIR or found from the executable)")
       ->check(CLI::ExistingDirectory);
   sub->add_flag("--no-wall-clock", args->no_wall_clock,
                 "Leave solve times and the machine out (reproducible pages)");

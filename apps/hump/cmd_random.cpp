@@ -7,6 +7,7 @@
 #include "commands.hpp"
 #include "hump/gen/random_scenario.hpp"
 #include "hump/io/atomic_file.hpp"
+#include "hump/io/data_paths.hpp"
 #include "hump/io/input_error.hpp"
 
 namespace hump::cli {
@@ -20,16 +21,18 @@ struct RandomArgs {
   int count = 1;
   std::string out;
   std::string arm = "right";
-  std::string robot = "robots/aros.yaml";
+  std::string robot;  ///< empty: robots/aros.yaml of the data folder (io/data_paths.hpp)
   bool quiet = false;
 };
 
 int run_random(const RandomArgs& args) {
   std::error_code ec;
-  if (!fs::is_regular_file(args.robot, ec))
+  const std::string robot = args.robot.empty() ? data_path("robots/aros.yaml") : args.robot;
+  if (!fs::is_regular_file(robot, ec))
     throw InputError("--robot", 0, 0, "",
-                     "found no robot file \"" + args.robot +
-                         "\", expected the path of robots/aros.yaml (from the current folder)");
+                     "found no robot file \"" + robot + "\", expected the path of an ARoS robot file" +
+                         (args.robot.empty() ? " (the data folder lacks robots/aros.yaml)"
+                                             : " (relative paths start at the current folder)"));
   fs::create_directories(args.out, ec);
   if (ec)
     throw InputError("--out", 0, 0, "",
@@ -40,7 +43,7 @@ int run_random(const RandomArgs& args) {
   RandomScenarioOptions options;
   options.base_dir = out_dir.string();
   options.robot_file =
-      fs::absolute(args.robot).lexically_normal().lexically_relative(out_dir).string();
+      fs::absolute(robot).lexically_normal().lexically_relative(out_dir).string();
 
   for (int i = 0; i < args.count; ++i) {
     const bool left = args.arm == "left" || (args.arm == "both" && i % 2 == 1);
@@ -72,7 +75,9 @@ Command add_random_command(CLI::App& root) {
   sub->add_option("--out", args->out, "Folder for the scenario files")->required();
   sub->add_option("--arm", args->arm, "Arm: right, left, or both (alternating, even i right)")
       ->check(CLI::IsMember({"right", "left", "both"}));
-  sub->add_option("--robot", args->robot, "ARoS robot file (default robots/aros.yaml)");
+  sub->add_option("--robot", args->robot,
+                  "ARoS robot file (default: robots/aros.yaml of the data folder, HUMP_DATA_DIR or "
+                  "found from the executable)");
   sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
   return {sub, [args] { return run_random(*args); }};
 }

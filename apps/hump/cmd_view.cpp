@@ -253,8 +253,9 @@ Command add_view_command(CLI::App& root) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* sub = root.add_subcommand("view", "Write a page that plays a result in the browser");
   sub->footer(
-      "DIR receives the viewer (built by scripts/setup into viewer/dist; HUMP_VIEWER_DIST "
-      "overrides where it is) and the result; open DIR/index.html. See docs/viewer.md.");
+      "DIR receives the viewer (viewer/dist of hump's data folder, built by scripts/setup; "
+      "HUMP_DATA_DIR names the data folder, HUMP_VIEWER_DIST another bundle) and the result; "
+      "open DIR/index.html. See docs/viewer.md.");
   sub->add_option("result", args->result, "Result file of hump plan (JSON)")->required();
   sub->add_option("-o,--output", args->output, "Folder to write the page into")->required();
   sub->add_option("--serve", args->port,

@@ -1,5 +1,7 @@
 # Sources of the io module.
 target_sources(hump PRIVATE csv.cpp)
+# Where robots/, examples/ and the viewer bundle are at run time (data_paths.hpp).
+target_sources(hump PRIVATE data_paths.cpp)
 target_sources(hump PRIVATE atomic_file.cpp)
 # Robot and scene readers (typed YAML getters in yaml_reader, poses in yaml_geometry).
 target_sources(hump PRIVATE yaml_reader.cpp yaml_geometry.cpp robot_file.cpp scene_file.cpp)

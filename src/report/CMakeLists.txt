@@ -6,6 +6,3 @@ target_sources(hump PRIVATE
   report_write.cpp
   svg_plot.cpp
   viewer_page.cpp)
-# The viewer page (viewer_page.hpp): the bundle scripts/setup builds into viewer/dist, found by
-# this compiled-in path unless HUMP_VIEWER_DIST says otherwise (docs/viewer.md).
-target_compile_definitions(hump PRIVATE HUMP_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")

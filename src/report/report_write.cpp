@@ -205,7 +205,7 @@ void obstacle_row(std::ostringstream& h, const ExperimentSummary& row, bool wall
 }  // namespace
 
 std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock,
-                                   const std::optional<BenchmarksLink>& benchmarks) {
+                                   const std::optional<BenchmarksSection>& benchmarks) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
        "<meta name=\"generator\" content=\"hump experiments\"><title>HUMP: the paper's "
@@ -245,8 +245,8 @@ std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, b
   if (benchmarks) {
     h << "<h2>Beside RRT, RRTConnect, RRT*, PRM and PRM* (Tables 1–9)</h2>\n<p>The same "
          "movements planned by the sampling-based planners of OMPL, in one run with HUMP: "
-         "solve times, success, NJS and NMU, with the paper's tables beside, in <a href=\""
-      << xml_escape(benchmarks->page) << "\">docs/benchmarks.md</a> (scripts/benchmarks "
+         "solve times, success, NJS and NMU, with the paper's tables beside, in "
+         "<code>docs/benchmarks.md</code> of the hump repository (scripts/benchmarks "
          "regenerates it).</p>\n<p><img src=\""
       << xml_escape(benchmarks->figure)
       << "\" alt=\"Solve time of every trial per movement and planner, log scale\" "

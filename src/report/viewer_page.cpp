@@ -10,10 +10,7 @@
 #include <stdexcept>
 
 #include "hump/io/atomic_file.hpp"
-
-#ifndef HUMP_VIEWER_DIST_DIR
-#define HUMP_VIEWER_DIST_DIR ""
-#endif
+#include "hump/io/data_paths.hpp"
 
 namespace hump {
 
@@ -31,7 +28,10 @@ std::string js_literal(const std::string& s) {
 
 std::string viewer_bundle_dir() {
   if (const char* env = std::getenv("HUMP_VIEWER_DIST"); env && *env) return env;
-  return HUMP_VIEWER_DIST_DIR;
+  const char* data = std::getenv("HUMP_DATA_DIR");
+  if (data && *data) return (fs::path(data_dir()) / "viewer" / "dist").string();  // throws if wrong
+  const DataDirSearch found = find_data_dir(nullptr, executable_path());
+  return found.dir.empty() ? std::string() : (fs::path(found.dir) / "viewer" / "dist").string();
 }
 
 bool viewer_bundle_present(const std::string& dir) {
@@ -43,6 +43,11 @@ bool viewer_bundle_present(const std::string& dir) {
 std::vector<std::pair<std::string, std::string>> viewer_page_files(const std::string& result_json,
                                                                    const std::string& source,
                                                                    const std::string& bundle) {
+  if (bundle.empty())
+    throw std::runtime_error(
+        "the viewer bundle is missing: " +
+        find_data_dir(std::getenv("HUMP_DATA_DIR"), executable_path()).error +
+        "; or set HUMP_VIEWER_DIST to a built bundle");
   if (!viewer_bundle_present(bundle))
     throw std::runtime_error("the viewer bundle is missing (no index.html and viewer.js in '" +
                              bundle +

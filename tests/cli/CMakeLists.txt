@@ -2,3 +2,7 @@
 hump_add_test(NAME cli_test LABEL unit SOURCES cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hump_cli)
+# Where hump finds robots/, examples/ and the viewer bundle (io/data_paths.hpp), run from other
+# folders, and report folders that stay whole when copied.
+hump_add_test(NAME cli_data_paths_test LABEL unit SOURCES data_paths_test.cpp)
+add_dependencies(cli_data_paths_test hump_cli)

@@ -261,13 +261,13 @@ TEST(ReportCli, ExperimentsWritesAnIndexAndIsReproducible) {
   const std::string index = read(dir / "index.html");
   EXPECT_NE(index.find("href=\"move_free/index.html\""), std::string::npos);
   EXPECT_NE(index.find("24.80"), std::string::npos);
-  // The repository's docs/benchmarks.md, linked relative to the index; its figure beside it.
-  const std::string href = "<a href=\"";
-  const size_t at = index.find(href, index.find("Beside RRT"));
-  ASSERT_NE(at, std::string::npos);
-  const size_t from = at + href.size();
-  const std::string link = index.substr(from, index.find('"', from) - from);
-  EXPECT_TRUE(fs::is_regular_file(dir / link)) << link;
+  // The repository's docs/benchmarks.md, named (a link would leave the folder); its figure
+  // copied beside the index.
+  const size_t section = index.find("Beside RRT");
+  ASSERT_NE(section, std::string::npos);
+  EXPECT_NE(index.find("<code>docs/benchmarks.md</code>", section), std::string::npos);
+  EXPECT_EQ(index.find("<a href=", section), std::string::npos);
+  EXPECT_NE(index.find("<img src=\"bench_solve_times.svg\"", section), std::string::npos);
   EXPECT_TRUE(fs::is_regular_file(dir / "bench_solve_times.svg"));
   const std::string page = read(dir / "move_free" / "index.html");
   const std::string figure = read(dir / "move_free" / "task_speed.svg");

@@ -183,17 +183,18 @@ TEST_F(ReportViewer, IndexLinksEachPlannedMovementInTheReportsViewer) {
   EXPECT_NE(index.find("No 3D viewer"), std::string::npos);
 }
 
-TEST_F(ReportViewer, IndexLinksTheBenchmarksOnlyWhenGivenThem) {
+TEST_F(ReportViewer, IndexShowsTheBenchmarksOnlyWhenGivenThemAndNamesThePageWithoutALink) {
   const Report r = build_report(*problem_, *plan_, ReportOptions{});
   const ExperimentSummary row = summarize(paper_experiments().front(), "ppm", *plan_, r);
   const std::string plain = experiments_index_html({row}, false);
   EXPECT_EQ(plain.find("docs/benchmarks.md"), std::string::npos);
   EXPECT_EQ(plain.find("<img"), std::string::npos);
-  const std::string linked =
-      experiments_index_html({row}, false, BenchmarksLink{"../docs/benchmarks.md", "b&t.svg"});
-  EXPECT_NE(linked.find("<a href=\"../docs/benchmarks.md\">"), std::string::npos);
-  EXPECT_NE(linked.find("<img src=\"b&amp;t.svg\""), std::string::npos);
-  EXPECT_LT(linked.find("Beside RRT"), linked.find("</body>"));
+  const std::string with = experiments_index_html({row}, false, BenchmarksSection{"b&t.svg"});
+  // The page lives in the repository, outside the output folder: named, not linked.
+  EXPECT_NE(with.find("<code>docs/benchmarks.md</code>"), std::string::npos);
+  EXPECT_EQ(with.find("benchmarks.md\""), std::string::npos);
+  EXPECT_NE(with.find("<img src=\"b&amp;t.svg\""), std::string::npos);
+  EXPECT_LT(with.find("Beside RRT"), with.find("</body>"));
 }
 
 TEST_F(ReportViewer, PlanReportHoldsTheViewerAndStillWritesWithoutOne) {

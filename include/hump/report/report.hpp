@@ -125,18 +125,19 @@ struct ExperimentSummary {
 ExperimentSummary summarize(const PaperExperiment& experiment, const std::string& folder,
                             const Plan& plan, const Report& report);
 
-/// Where the index points for the side-by-side with the sampling-based planners
-/// (docs/benchmarks.md and its solve-time figure), as links relative to the index page.
-struct BenchmarksLink {
-  std::string page;    ///< e.g. "../../docs/benchmarks.md"
+/// The index's side-by-side with the sampling-based planners: the solve-time figure of
+/// docs/benchmarks.md, copied next to the index page. The page itself is named, not linked: the
+/// index links only inside its own folder, which can be copied anywhere.
+struct BenchmarksSection {
   std::string figure;  ///< an image next to the index, e.g. "bench_solve_times.svg"
 };
 
 /// The experiments' index page: one row per experiment with a link to its report (and to each
 /// movement in its viewer page), our numbers beside the paper's, and the machine it ran on;
-/// with `benchmarks`, a section linking the comparison with the sampling-based planners.
-std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, bool wall_clock,
-                                   const std::optional<BenchmarksLink>& benchmarks = std::nullopt);
+/// with `benchmarks`, a section showing the comparison with the sampling-based planners.
+std::string experiments_index_html(
+    const std::vector<ExperimentSummary>& rows, bool wall_clock,
+    const std::optional<BenchmarksSection>& benchmarks = std::nullopt);
 
 /// "AMD EPYC (2 cores)" from /proc/cpuinfo, or "unknown machine".
 std::string machine_description();

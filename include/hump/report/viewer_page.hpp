@@ -12,7 +12,8 @@
 namespace hump {
 
 /// Where the built bundle is: $HUMP_VIEWER_DIST when set and not empty, else viewer/dist of the
-/// source tree this hump was built from.
+/// data folder (io/data_paths.hpp); empty when no data folder is found. Throws InputError when
+/// $HUMP_DATA_DIR is set to a folder that is not one.
 std::string viewer_bundle_dir();
 
 /// Whether `dir` holds a built bundle (index.html and viewer.js).
@@ -22,7 +23,8 @@ bool viewer_bundle_present(const std::string& dir);
 /// byte for byte, and result-data.js with `result_json` (the document's text as given: the page
 /// parses and checks it, so a damaged document gets a located message on the page) shown as
 /// coming from `source` (a file name). Throws std::runtime_error that names scripts/setup when
-/// `bundle` holds no built bundle, or naming a bundle file that cannot be read.
+/// `bundle` holds no built bundle (or, when it is empty, says where the data folder was looked
+/// for), or naming a bundle file that cannot be read.
 std::vector<std::pair<std::string, std::string>> viewer_page_files(
     const std::string& result_json, const std::string& source,
     const std::string& bundle = viewer_bundle_dir());
