@@ -1,6 +1,7 @@
 #include "hump/io/robot_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <optional>
 
 #include "hump/io/yaml_geometry.hpp"
@@ -18,8 +19,8 @@ constexpr int kMaxArmJoints = 16;
 // top-level one as a whole).
 const std::vector<std::string_view> kArmFields = {"base",         "joints",           "hand",
                                                   "max_velocity", "max_acceleration", "shapes"};
-const std::vector<std::string_view> kJointLimitFields = {"min", "max", "home", "max_velocity",
-                                                         "max_acceleration"};
+const std::vector<std::string_view> kJointLimitFields = {"name", "min", "max", "home",
+                                                         "max_velocity", "max_acceleration"};
 
 constexpr NumberSpec kInflationSpec{Quantity::kPlain, 1.0, 10.0, true};
 constexpr NumberSpec kCouplingSpec{Quantity::kPlain, 0.0, 1.0, true};
@@ -95,6 +96,28 @@ void check_unique(const YamlNode& name_node, const std::string& name,
       name_node.fail("found \"" + name + "\" again (first at line " + std::to_string(line) +
                      "), expected a unique " + what + " name");
   seen.emplace_back(name, name_node.line());
+}
+
+// A joint's optional `name` (else `fallback`): unique among the robot's joints, and made of
+// characters that a CSV header and a ROS joint name both take.
+std::string read_joint_name(const YamlNode& joint, const std::string& fallback,
+                            std::vector<std::pair<std::string, int>>& seen) {
+  const std::optional<YamlNode> node = joint.find("name");
+  if (!node) {
+    for (const auto& [other, line] : seen)
+      if (other == fallback)
+        joint.fail("has no name and its default name \"" + fallback + "\" is taken (line " +
+                   std::to_string(line) + "), expected a name: field on this joint");
+    seen.emplace_back(fallback, joint.line());
+    return fallback;
+  }
+  const std::string name = node->string("a joint name of letters, digits and _ - . /");
+  for (const char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+          c == '/'))
+      node->fail("found \"" + name + "\", expected a joint name of letters, digits and _ - . /");
+  check_unique(*node, name, seen, "joint");
+  return name;
 }
 
 DhRow read_dh_row(const YamlNode& row) {
@@ -269,11 +292,15 @@ RobotModel read_robot(const YamlNode& robot, const std::string& arm) {
   if (rows.size() < kMinArmJoints || rows.size() > kMaxArmJoints)
     joints.fail_expected(rows_expected);
   std::vector<JointLimits> limits;
+  std::vector<std::pair<std::string, int>> joint_names;  // every joint name so far, with its line
   std::vector<std::string_view> row_keys = {"alpha", "a", "d", "theta_offset"};
   row_keys.insert(row_keys.end(), kJointLimitFields.begin(), kJointLimitFields.end());
   for (const YamlNode& row : rows) {
     row.expect_map("an arm joint {alpha, a, d, theta_offset, min, max, home}");
     row.check_keys(row_keys);
+    const std::string fallback = RobotModel::default_joint_name(static_cast<int>(rows.size()),
+                                                                static_cast<int>(m.arm.size()));
+    m.joint_names.push_back(read_joint_name(row, fallback, joint_names));
     m.arm.push_back(read_dh_row(row));
     limits.push_back(read_joint_limits(row, defaults));
   }
@@ -289,6 +316,7 @@ RobotModel read_robot(const YamlNode& robot, const std::string& arm) {
     const YamlNode joint = hand_joints.get(name, "the joint's {min, max, home}");
     joint.expect_map("a hand joint {min, max, home}");
     joint.check_keys(kJointLimitFields);
+    m.joint_names.push_back(read_joint_name(joint, name, joint_names));
     limits.push_back(read_joint_limits(joint, defaults));
   }
 

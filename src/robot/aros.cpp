@@ -76,6 +76,9 @@ RobotModel make_aros(ArmSide side) {
   m.omega_max = Eigen::VectorXd::Constant(m.dof(), 50 * kDeg);
   m.alpha_max = Eigen::VectorXd::Constant(m.dof(), 10 * kDeg);
   m.shapes = aros_link_shapes();
+  // robots/aros.yaml names no joint: the defaults, as the file reader gives them.
+  for (int i = 0; i < m.dof(); ++i)
+    m.joint_names.push_back(RobotModel::default_joint_name(m.arm_dof(), i));
   return m;
 }
 

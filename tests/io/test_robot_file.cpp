@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "../support/doc_example.hpp"
 #include "hump/io/input_error.hpp"
@@ -57,6 +58,7 @@ void expect_same_model(const RobotModel& f, const RobotModel& m) {
   expect_near(f.home, m.home, "home");
   expect_near(f.omega_max, m.omega_max, "omega_max");
   expect_near(f.alpha_max, m.alpha_max, "alpha_max");
+  EXPECT_EQ(f.joint_names, m.joint_names);
 
   ASSERT_EQ(f.shapes.capsules.size(), m.shapes.capsules.size());
   for (std::size_t i = 0; i < m.shapes.capsules.size(); ++i) {
@@ -200,6 +202,45 @@ TEST(RobotFile, ArmNamesAreUnique) {
   const std::string text = kArm + "arms:\n  a: {}\n  a: {max_velocity: 2}\n";
   EXPECT_NE(error_of(text, "a").find("arms.a: found the field a second time"), std::string::npos)
       << error_of(text, "a");
+}
+
+// Joint names: the file's `name` of a joint, else joint_<i> (arm) and the hand joint's key.
+TEST(RobotFile, JointNamesFromTheFileOrDefaults) {
+  const RobotModel plain = read_robot_string(kArm, "test.yaml");
+  EXPECT_EQ(plain.joint_names, (std::vector<std::string>{"joint_1", "joint_2", "joint_3",
+                                                         "joint_4", "joint_5", "spread", "f1",
+                                                         "f2", "f3"}));
+  std::string named = kArm;
+  const std::string row = "  - {alpha: 0, a: 0, d: 0.3, min: -1, max: 1, home: 0}";
+  named.replace(named.find(row), row.size(),
+                "  - {name: elbow_pitch, alpha: 0, a: 0, d: 0.3, min: -1, max: 1, home: 0}");
+  const std::string f2 = "f2: {min: 0, max: 2, home: 1}";
+  named.replace(named.find(f2), f2.size(), "f2: {name: bh/f2, min: 0, max: 2, home: 1}");
+  const RobotModel m = read_robot_string(named, "test.yaml");
+  ASSERT_EQ(m.joint_names.size(), static_cast<std::size_t>(m.dof()));
+  EXPECT_EQ(m.joint_names[2], "elbow_pitch");
+  EXPECT_EQ(m.joint_names[1], "joint_2");
+  EXPECT_EQ(m.joint_names[7], "bh/f2");
+  EXPECT_EQ(m.joint_name(7), "bh/f2");
+  // A model built in code without names gets the same defaults.
+  RobotModel bare = plain;
+  bare.joint_names.clear();
+  for (int i = 0; i < bare.dof(); ++i) EXPECT_EQ(bare.joint_name(i), plain.joint_names[i]);
+
+  // Names are unique (a default included) and fit a CSV header.
+  std::string twice = named;
+  twice.replace(twice.find("name: bh/f2"), 11, "name: elbow_pitch");
+  EXPECT_NE(error_of(twice).find("found \"elbow_pitch\" again"), std::string::npos)
+      << error_of(twice);
+  std::string taken = named;
+  taken.replace(taken.find("name: elbow_pitch"), 17, "name: joint_4");
+  EXPECT_NE(error_of(taken).find("its default name \"joint_4\" is taken"), std::string::npos)
+      << error_of(taken);
+  std::string comma = named;
+  comma.replace(comma.find("name: bh/f2"), 11, "name: \"a,b\"");
+  EXPECT_NE(error_of(comma).find("expected a joint name of letters, digits and _ - . /"),
+            std::string::npos)
+      << error_of(comma);
 }
 
 TEST(RobotFile, DeviceIsNotARobotFile) {

@@ -84,12 +84,29 @@ struct RobotModel {
   double sphere_inflation = 1.25;
   /// Largest radius of the spheres that cover the palm box (m).
   double palm_sphere_radius = 0.03;
+  /// One name per posture entry (dof()), for exported trajectories: the robot file's `name`
+  /// of each joint, else `joint_1` … `joint_n` for the arm and `spread`, `f1`, `f2`, `f3`
+  /// for the hand. May be empty in a model built in code: joint_name() gives the defaults.
+  std::vector<std::string> joint_names;
 
   static constexpr int kHandJoints = 4;
   int arm_dof() const { return static_cast<int>(arm.size()); }
   int dof() const { return arm_dof() + kHandJoints; }
   int spread_index() const { return arm_dof(); }
   int finger_index(int finger) const { return arm_dof() + 1 + finger; }
+  /// The name of posture entry i: joint_names[i] when given, else the default above.
+  std::string joint_name(int i) const {
+    if (i >= 0 && static_cast<std::size_t>(i) < joint_names.size())
+      return joint_names[static_cast<std::size_t>(i)];
+    return default_joint_name(arm_dof(), i);
+  }
+  /// `joint_<i+1>` for an arm joint (i < arm_dof), `spread`, `f1`, `f2`, `f3` for the hand.
+  static std::string default_joint_name(int arm_dof, int i) {
+    static constexpr std::array<const char*, kHandJoints> kHand = {"spread", "f1", "f2", "f3"};
+    if (i >= arm_dof && i < arm_dof + kHandJoints)
+      return kHand[static_cast<std::size_t>(i - arm_dof)];
+    return "joint_" + std::to_string(i + 1);
+  }
 };
 
 }  // namespace hump
