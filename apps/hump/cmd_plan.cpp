@@ -1,12 +1,17 @@
-// `hump plan SCENARIO -o RESULT.json [--csv DIR] [--report DIR] [--solver ipopt|dense]`: plan a
-// scenario's task and write the result (and the report with figures, docs/experiments.md).
+// `hump plan SCENARIO -o RESULT.json [--csv DIR] [--rate HZ] [--trajectory FILE] [--report DIR]
+// [--solver ipopt|dense]`: plan a scenario's task and write the result (and the CSV files, the
+// executable joint trajectory, the report with figures, docs/experiments.md).
 // Exit 0 when every movement planned, 3 when some movement has no solution (the result is
-// still written, with the failure), 2 for invalid input.
+// still written, with the failure), 2 for invalid input. The summary goes to stdout, the reason
+// of a failure to stderr.
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
+#include "human_format.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/io/result_json.hpp"
+#include "hump/io/trajectory_export.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/report/report.hpp"
@@ -20,30 +25,49 @@ struct PlanArgs {
   std::string output;
   std::string csv_dir;
   std::string report_dir;
+  std::string trajectory;
+  double rate = 0.0;
+  const CLI::Option* rate_option = nullptr;  // given when count() > 0
+  std::optional<double> rate_hz() const {
+    return rate_option && rate_option->count() > 0 ? std::optional<double>(rate) : std::nullopt;
+  }
   std::string solver = "default";
   bool quiet = false;
 };
 
 int run_plan(const PlanArgs& args) {
+  // Options first: a bad one must not cost a plan, nor leave files behind.
+  const std::optional<double> rate_hz = args.rate_hz();
+  if (rate_hz) check_export_rate(*rate_hz);
+  if (!args.trajectory.empty()) check_trajectory_path(args.trajectory);
   Problem problem = read_scenario_file(args.scenario);
   apply_solver_choice(problem.settings, *solver_choice_from_string(args.solver));
   const Plan plan = plan_task(problem);
   if (!args.output.empty()) write_result_file(args.output, problem, plan);
-  if (!args.csv_dir.empty()) write_result_csv(args.csv_dir, problem, plan);
+  if (!args.csv_dir.empty())
+    write_result_csv(args.csv_dir, problem, plan, CsvOptions{.rate_hz = rate_hz});
+  if (!args.trajectory.empty())
+    write_trajectory_file(args.trajectory, problem.robot, plan,
+                          rate_hz.value_or(kDefaultTrajectoryRate));
   if (!args.report_dir.empty()) write_report(args.report_dir, build_report(problem, plan));
-  if (!args.quiet) {
-    for (const MovementResult& m : plan.movements) {
+  for (const MovementResult& m : plan.movements) {
+    if (!args.quiet) {
       std::cout << m.name << " (" << to_string(m.type) << "): ";
-      if (m.ok) {
-        std::cout << "ok, " << m.solve_ms << " ms, duration " << m.measures_all_phases.duration
-                  << " s, NJS " << m.measures.njs << ", NMU " << m.measures.nmu << "\n";
-      } else {
-        std::cout << "FAILED in " << m.failure_phase << " (" << m.failure_nlp
-                  << "): " << m.failure_reason << "\n";
-      }
+      if (m.ok)
+        std::cout << "ok, " << ms_text(m.solve_ms) << ", duration "
+                  << seconds_text(m.measures_all_phases.duration) << ", NJS "
+                  << measure_text(m.measures.njs) << ", NMU " << m.measures.nmu << "\n";
+      else
+        std::cout << "FAILED in " << m.failure_phase << " (" << m.failure_nlp << ")\n";
     }
-    std::cout << "total " << plan.solve_ms << " ms\n";
+    // The reason is an error message: stderr, also with --quiet.
+    if (!m.ok) {
+      std::cout.flush();
+      std::cerr << "error: " << m.name << ": no solution in " << m.failure_phase << " ("
+                << m.failure_nlp << "): " << m.failure_reason << "\n";
+    }
   }
+  if (!args.quiet) std::cout << "total " << ms_text(plan.solve_ms) << "\n";
   return plan.ok() ? kExitOk : kExitNoSolution;
 }
 
@@ -55,6 +79,13 @@ Command add_plan_command(CLI::App& root) {
   sub->add_option("scenario", args->scenario, "Scenario file (YAML)")->required();
   sub->add_option("-o,--output", args->output, "Result file (JSON, docs/result-format.md)");
   sub->add_option("--csv", args->csv_dir, "Also write per-movement CSV files into this folder");
+  args->rate_option = sub->add_option("--rate", args->rate,
+                  "Sample the CSV files and the trajectory file from the closed forms at this "
+                  "rate (Hz, in (0, 10000]); without it the CSV files hold the planner's samples "
+                  "and the trajectory file is at 100 Hz");
+  sub->add_option("--trajectory", args->trajectory,
+                  "Also write the movements that planned as one joint trajectory (ROS "
+                  "JointTrajectory fields), YAML or JSON by the extension (.yaml, .yml, .json)");
   sub->add_option("--report", args->report_dir,
                   "Also write a report (index.html, SVG figures, result.json, and viewer/: the 3D "
                   "viewer, linked from each movement) into this folder");
@@ -63,7 +94,8 @@ Command add_plan_command(CLI::App& root) {
                   "with the IPOPT fallback), ipopt (all IPOPT: the paper's reference), dense (all "
                   "dense, IPOPT fallback)")
       ->check(CLI::IsMember({"default", "ipopt", "dense"}));
-  sub->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "Print nothing but errors (on stderr, with the reason of a failed movement)");
   return {sub, [args] { return run_plan(*args); }};
 }
 

@@ -4,6 +4,8 @@ target_sources(hump PRIVATE atomic_file.cpp)
 # Robot and scene readers (typed YAML getters in yaml_reader, poses in yaml_geometry).
 target_sources(hump PRIVATE yaml_reader.cpp yaml_geometry.cpp robot_file.cpp scene_file.cpp)
 # Scenario files (robot + scene + task) and the plan writers (result JSON, CSV).
-target_sources(hump PRIVATE scenario_file.cpp result_json.cpp)
+target_sources(hump PRIVATE scenario_file.cpp result_json.cpp result_csv.cpp)
+# Trajectories at a controller's rate: CSV resampling and the JointTrajectory file.
+target_sources(hump PRIVATE trajectory_export.cpp)
 # Reading a result document back into a Plan (hump verify).
 target_sources(hump PRIVATE result_reader.cpp)

@@ -1,11 +1,6 @@
 #include "hump/io/result_json.hpp"
 
-#include <array>
-#include <cctype>
-#include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <variant>
@@ -362,73 +357,6 @@ Json task_json(const Problem& problem) {
   return out;
 }
 
-// --- CSV ---
-
-void put_number(std::string& out, double value) {
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  out.append(buffer.data(), result.ptr);
-}
-
-// Movement names from scenario files are already safe (scenario_file.cpp); plans built in
-// code may hold anything.
-std::string file_stem(const std::string& name) {
-  std::string out = name.empty() ? std::string("movement") : name;
-  for (char& c : out)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) c = '_';
-  return out;
-}
-
-std::string joints_csv(const MovementResult& m) {
-  const Eigen::Index dof = m.phases.front().samples.q.rows();
-  std::string out = "t,phase";
-  for (const char* prefix : {"q", "qd", "qdd"})
-    for (Eigen::Index k = 1; k <= dof; ++k) {
-      // Appends only: GCC 12 warns falsely (-Wrestrict) on `"literal" + string`.
-      out += ',';
-      out += prefix;
-      out += std::to_string(k);
-    }
-  out += '\n';
-  for (const PhaseResult& p : m.phases) {
-    const SampledTrajectory& s = p.samples;
-    for (Eigen::Index i = 0; i < s.t.size(); ++i) {
-      put_number(out, p.start_time + s.t[i]);
-      out += ',';
-      out += p.name;
-      for (const Eigen::MatrixXd* values : {&s.q, &s.qd, &s.qdd})
-        for (Eigen::Index k = 0; k < values->rows(); ++k) {
-          out += ',';
-          put_number(out, (*values)(k, i));
-        }
-      out += '\n';
-    }
-  }
-  return out;
-}
-
-// Samples closer in time than this to the previous one are the same instant: a phase's
-// first sample repeats the previous phase's last (the palm does not move in between).
-constexpr double kSameInstant = 1e-9;  // s
-
-std::string palm_csv(const MovementResult& m) {
-  std::string out = "t,x,y,z\n";
-  double last_t = -std::numeric_limits<double>::infinity();
-  for (const PhaseResult& p : m.phases)
-    for (Eigen::Index i = 0; i < p.samples.t.size() && i < p.palm.cols(); ++i) {
-      const double t = p.start_time + p.samples.t[i];
-      if (t - last_t < kSameInstant) continue;
-      last_t = t;
-      put_number(out, t);
-      for (Eigen::Index k = 0; k < 3; ++k) {
-        out += ',';
-        put_number(out, p.palm(k, i));
-      }
-      out += '\n';
-    }
-  return out;
-}
-
 }  // namespace
 
 std::string result_to_json(const Problem& problem, const Plan& plan, const ResultOptions& options) {
@@ -461,21 +389,6 @@ std::string result_to_json(const Problem& problem, const Plan& plan, const Resul
 void write_result_file(const std::string& path, const Problem& problem, const Plan& plan,
                        const ResultOptions& options) {
   write_file_atomically(path, result_to_json(problem, plan, options));
-}
-
-std::vector<std::string> write_result_csv(const std::string& dir, const Problem& /*problem*/,
-                                          const Plan& plan) {
-  namespace fs = std::filesystem;
-  std::vector<std::string> written;
-  for (const MovementResult& m : plan.movements) {
-    if (m.phases.empty()) continue;
-    const std::string stem = (fs::path(dir) / file_stem(m.name)).string();
-    write_file_atomically(stem + "_joints.csv", joints_csv(m));
-    written.push_back(stem + "_joints.csv");
-    write_file_atomically(stem + "_palm.csv", palm_csv(m));
-    written.push_back(stem + "_palm.csv");
-  }
-  return written;
 }
 
 }  // namespace hump

@@ -2,3 +2,7 @@
 hump_add_test(NAME cli_test LABEL unit SOURCES cli_test.cpp)
 target_link_libraries(cli_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(cli_test hump_cli)
+# `hump plan --rate / --trajectory`: what a controller gets, read back.
+hump_add_test(NAME cli_plan_export_test LABEL unit SOURCES plan_export_test.cpp)
+target_link_libraries(cli_plan_export_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+add_dependencies(cli_plan_export_test hump_cli)

@@ -8,3 +8,6 @@ target_link_libraries(io_readers_test PRIVATE yaml-cpp)
 hump_add_test(NAME io_scenario_test LABEL unit
   SOURCES test_scenario_file.cpp test_result_json.cpp)
 target_link_libraries(io_scenario_test PRIVATE nlohmann_json::nlohmann_json)
+# Trajectories at a controller's rate (sampling, the JointTrajectory file read back).
+hump_add_test(NAME io_trajectory_test LABEL unit SOURCES test_trajectory_export.cpp)
+target_link_libraries(io_trajectory_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)

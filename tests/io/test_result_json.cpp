@@ -454,7 +454,8 @@ TEST_F(ResultFiles, ResultFileHoldsTheDocument) {
 }
 
 TEST_F(ResultFiles, CsvPerMovement) {
-  const Fixture f = make_fixture();
+  Fixture f = make_fixture();
+  f.problem.robot.joint_names[0] = "shoulder_pan";  // the header takes the robot's names
   const std::vector<std::string> files = write_result_csv(dir_.string(), f.problem, f.plan);
   // The failed movement has no phases: no files for it.
   ASSERT_EQ(files.size(), 2u);
@@ -467,9 +468,9 @@ TEST_F(ResultFiles, CsvPerMovement) {
   std::istringstream joints(read_text(files[0]));
   std::string header;
   std::getline(joints, header);
-  EXPECT_TRUE(header.starts_with("t,phase,q1,q2,")) << header;
-  EXPECT_NE(header.find(",q11,qd1,"), std::string::npos) << header;
-  EXPECT_TRUE(header.ends_with(",qdd11")) << header;
+  EXPECT_TRUE(header.starts_with("t,phase,q_shoulder_pan,q_joint_2,")) << header;
+  EXPECT_NE(header.find(",q_f3,qd_shoulder_pan,"), std::string::npos) << header;
+  EXPECT_TRUE(header.ends_with(",qdd_f2,qdd_f3")) << header;
   std::vector<std::string> rows;
   for (std::string line; std::getline(joints, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), static_cast<std::size_t>(n0 + n1));

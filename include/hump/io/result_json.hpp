@@ -6,6 +6,7 @@
 // `solve_ms` fields (which ResultOptions::wall_clock = false writes as 0).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,19 @@ std::string result_to_json(const Problem& problem, const Plan& plan,
 void write_result_file(const std::string& path, const Problem& problem, const Plan& plan,
                        const ResultOptions& options = {});
 
-/// Writes, for every movement that has phases, `<dir>/<name>_joints.csv` (t, phase, q1…qn,
-/// qd1…qdn, qdd1…qddn: every planner sample of every phase, t from the start of the task) and
-/// `<dir>/<name>_palm.csv` (t, x, y, z: the palm path, readable by `hump metrics`). Creates
-/// `dir`; returns the paths written. Throws std::runtime_error when a file cannot be written.
+struct CsvOptions {
+  /// Sample each phase's closed form at this rate (Hz, see rate_instants() in
+  /// trajectory_export.hpp) instead of writing the planner's samples.
+  std::optional<double> rate_hz;
+};
+
+/// Writes, for every movement that has phases, `<dir>/<name>_joints.csv` (t, phase, then
+/// q_<joint>, qd_<joint>, qdd_<joint> per joint name of the robot: every sample of every
+/// phase, t from the start of the task) and `<dir>/<name>_palm.csv` (t, x, y, z: the palm
+/// path, readable by `hump metrics`). The samples are the planner's, or the closed forms at
+/// options.rate_hz. Creates `dir`; returns the paths written. Throws std::runtime_error when a
+/// file cannot be written, hump::InputError for a bad rate. Written by src/io/result_csv.cpp.
 std::vector<std::string> write_result_csv(const std::string& dir, const Problem& problem,
-                                          const Plan& plan);
+                                          const Plan& plan, const CsvOptions& options = {});
 
 }  // namespace hump
