@@ -1,6 +1,7 @@
 // `hump verify SCENARIO RESULT.json [--json OUT.json] [-q]`: check a planned result against its
 // scenario on the true geometry (docs/verify.md). Exit 0 when clean, 4 when something is
-// violated, 2 when an input is invalid or the result does not belong to the scenario.
+// violated, 2 when an input is invalid or the result does not belong to the scenario. The
+// summary goes to stdout, the violations (one per line) to stderr.
 #include <cmath>
 #include <iostream>
 
@@ -49,11 +50,9 @@ int run_verify(const VerifyArgs& args) {
   check_belongs(problem, doc, args.result);
   const VerifyReport report = verify_plan(problem, doc.plan);
   if (!args.json.empty()) write_file_atomically(args.json, verify_to_json(report));
-  if (!args.quiet) {
-    std::cout << verify_summary(report);
-  } else {
-    for (const std::string& v : report.violations()) std::cout << v << "\n";
-  }
+  // The summary to stdout; every violation, the reason of exit code 4, to stderr.
+  if (!args.quiet) std::cout << verify_summary(report, false) << std::flush;
+  for (const std::string& v : report.violations()) std::cerr << v << "\n";
   return report.clean() ? kExitOk : kExitViolation;
 }
 
@@ -67,7 +66,8 @@ Command add_verify_command(CLI::App& root) {
       ->required();
   sub->add_option("result", args->result, "Result file of `hump plan -o` (JSON)")->required();
   sub->add_option("--json", args->json, "Also write the report as JSON (hump.verify/1)");
-  sub->add_flag("-q,--quiet", args->quiet, "Print only the violations, one per line");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "Print only the violations, one per line (on stderr, where they always go)");
   return {sub, [args] { return run_verify(*args); }};
 }
 

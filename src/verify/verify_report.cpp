@@ -175,7 +175,7 @@ std::vector<std::string> VerifyReport::violations() const {
   return out;
 }
 
-std::string verify_summary(const VerifyReport& r) {
+std::string verify_summary(const VerifyReport& r, bool list_violations) {
   std::string out = fmt("verify %s: %zu movement(s), %lld instants at %.3g ms, %.0f ms\n",
                         r.scenario.c_str(), r.movements.size(), r.samples,
                         r.options.sample_period * 1000.0, r.verify_ms);
@@ -225,8 +225,9 @@ std::string verify_summary(const VerifyReport& r) {
   if (v.empty()) {
     out += "CLEAN: no violation\n";
   } else {
-    out += fmt("%zu VIOLATION(S):\n", v.size());
-    for (const std::string& line : v) out += "  " + line + "\n";
+    out += fmt(list_violations ? "%zu VIOLATION(S):\n" : "%zu VIOLATION(S)\n", v.size());
+    if (list_violations)
+      for (const std::string& line : v) out += "  " + line + "\n";
   }
   return out;
 }

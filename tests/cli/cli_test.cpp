@@ -156,6 +156,45 @@ TEST(CliPlan, SolverOptionSetsTheBackendOfEveryNlp) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
+// One rule for the streams: summaries to stdout; errors and the reasons of a failure
+// (exit 2 input, exit 3 no solution) to stderr, also with --quiet.
+TEST(CliPlan, SummaryOnStdoutReasonsOnStderr) {
+  const auto dir = fresh_dir("plan_streams");
+  std::filesystem::create_directories(dir);
+  const auto scenario = dir / "far.yaml";
+  std::ofstream(scenario) << "robot: {file: " << HUMP_SOURCE_DIR << "/robots/aros.yaml, arm: right}\n"
+                          << "targets:\n  - {name: far, position: [-2.5, 0.4, 1.0], quaternion: [1, 0, 0, 0]}\n"
+                          << "task:\n  - {name: reach, type: move, target: far}\n";
+  test::CliStreams r = test::run_cli_streams("plan " + scenario.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.out.find("reach (move): FAILED in transport"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("total "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("unreachable"), std::string::npos) << r.out;
+  EXPECT_TRUE(r.err.starts_with("error: reach: no solution in transport")) << r.err;
+  EXPECT_NE(r.err.find("unreachable"), std::string::npos) << r.err;
+  r = test::run_cli_streams("plan -q " + scenario.string());
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.out, "");
+  EXPECT_NE(r.err.find("unreachable"), std::string::npos) << r.err;
+
+  // A planned task: the summary only, its figures rounded for people.
+  r = test::run_cli_streams("plan " + std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/move_free.yaml");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.err, "");
+  const std::size_t at = r.out.find(", duration ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string duration = r.out.substr(at + 11, r.out.find(' ', at + 11) - at - 11);
+  ASSERT_NE(duration.find('.'), std::string::npos) << r.out;
+  EXPECT_EQ(duration.size() - duration.find('.'), 3u) << "0.01 s: " << r.out;
+
+  // Invalid input: nothing on stdout, the located message on stderr.
+  std::ofstream(dir / "bad.yaml") << "task: [\n";
+  r = test::run_cli_streams("plan " + (dir / "bad.yaml").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.out, "");
+  EXPECT_TRUE(r.err.starts_with("error: " + (dir / "bad.yaml").string())) << r.err;
+}
+
 TEST(Cli, UnknownSubcommandAndOptionsAreInvalidInput) {
   EXPECT_EQ(run_cli("frobnicate").exit_code, 2);
   EXPECT_EQ(run_cli("demo --no-such-option").exit_code, 2);

@@ -1,11 +1,15 @@
 // Runs the `hump` CLI built with the tests (HUMP_CLI_PATH), capturing stdout with stderr merged
-// and the exit code. Shared by the CLI-level tests (cli, verify, stress, viewer).
+// (or apart) and the exit code. Shared by the CLI-level tests (cli, verify, stress, viewer).
 #pragma once
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace hump::test {
@@ -15,10 +19,8 @@ struct CliRun {
   std::string out;     ///< stdout and stderr
 };
 
-/// `env` is prepended to the command line (e.g. "VAR=value").
-inline CliRun run_cli(const std::string& args, const std::string& env = "") {
-  const std::string cmd =
-      (env.empty() ? "" : env + " ") + std::string(HUMP_CLI_PATH) + " " + args + " 2>&1";
+/// Runs a shell command line, capturing its stdout and exit code.
+inline CliRun run_shell(const std::string& cmd) {
   CliRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -27,6 +29,36 @@ inline CliRun run_cli(const std::string& args, const std::string& env = "") {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+/// `env` is prepended to the command line (e.g. "VAR=value").
+inline CliRun run_cli(const std::string& args, const std::string& env = "") {
+  return run_shell((env.empty() ? "" : env + " ") + std::string(HUMP_CLI_PATH) + " " + args +
+                   " 2>&1");
+}
+
+struct CliStreams {
+  int exit_code = -1;
+  std::string out;  ///< stdout only
+  std::string err;  ///< stderr only
+};
+
+/// The same with stdout and stderr apart (stderr through a temporary file).
+inline CliStreams run_cli_streams(const std::string& args) {
+  static int calls = 0;
+  const std::filesystem::path err_file =
+      std::filesystem::temp_directory_path() /
+      ("hump_cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls));
+  const CliRun r = run_shell(std::string(HUMP_CLI_PATH) + " " + args + " 2>" + err_file.string());
+  CliStreams s;
+  s.exit_code = r.exit_code;
+  s.out = r.out;
+  std::ifstream in(err_file);
+  std::stringstream text;
+  text << in.rdbuf();
+  s.err = text.str();
+  std::filesystem::remove(err_file);
+  return s;
 }
 
 }  // namespace hump::test

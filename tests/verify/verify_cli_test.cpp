@@ -114,6 +114,16 @@ TEST(VerifyCli, AnObstacleInThePlannedPathExitsFour) {
   const CliRun q = run_cli("verify -q " + modified.string() + " " + f.result.string());
   EXPECT_EQ(q.exit_code, 4);
   EXPECT_EQ(q.out.rfind("reach / transport: collision", 0), 0u) << q.out;
+  // The summary on stdout, the violations (the reason of exit 4) on stderr.
+  const std::string args = modified.string() + " " + f.result.string();
+  const test::CliStreams s = test::run_cli_streams("verify " + args);
+  EXPECT_EQ(s.exit_code, 4);
+  EXPECT_NE(s.out.find("VIOLATION(S)"), std::string::npos) << s.out;
+  EXPECT_EQ(s.out.find("reach / transport: collision"), std::string::npos) << s.out;
+  EXPECT_EQ(s.err.rfind("reach / transport: collision", 0), 0u) << s.err;
+  const test::CliStreams sq = test::run_cli_streams("verify -q " + args);
+  EXPECT_EQ(sq.out, "");
+  EXPECT_EQ(sq.err, s.err);
 }
 
 TEST(VerifyCli, MalformedResultsExitTwoNamingTheFileAndTheKey) {

@@ -185,8 +185,9 @@ std::optional<PlanMismatch> find_plan_mismatch(const Problem& problem, const Pla
 VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyOptions& options = {});
 
 /// The report for people: per movement and phase the distances, limits, jumps, pose errors;
-/// then the violations, or "clean".
-std::string verify_summary(const VerifyReport& report);
+/// then the violations (only their count when list_violations is false: `hump verify` writes
+/// them to stderr), or "clean".
+std::string verify_summary(const VerifyReport& report, bool list_violations = true);
 
 /// The report as a JSON document (schema "hump.verify/1", SI units; docs/verify.md).
 std::string verify_to_json(const VerifyReport& report);
