@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "human_format.hpp"
 #include "hump/io/atomic_file.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/metrics/measures.hpp"
@@ -132,12 +133,14 @@ int run_demo(const DemoArgs& args) {
   write_file_atomically(args.out_dir + "/result.json", out.dump(1) + "\n");
 
   std::cout << "demo: " << model.name << " home → reach posture, direct movement (22)\n"
-            << "  steps " << tr.steps << ", T " << tr.duration << " s → " << tr.final_duration
-            << " s after " << tr.rounds << " ε_t rounds\n"
-            << "  NJS " << m.njs << " (L = path), " << m.njs_chord << " (L = chord), NMU " << m.nmu
-            << ", LDLJ " << m.ldlj << ", SPARC " << m.sparc << "\n"
-            << "  palm path " << m.path_length << " m, peak speed " << m.peak_speed << " m/s at "
-            << m.peak_speed_time << " s\n"
+            << "  steps " << tr.steps << ", T " << seconds_text(tr.duration) << " → "
+            << seconds_text(tr.final_duration) << " after " << tr.rounds << " ε_t rounds\n"
+            << "  NJS " << measure_text(m.njs) << " (L = path), " << measure_text(m.njs_chord)
+            << " (L = chord), NMU " << m.nmu << ", LDLJ " << measure_text(m.ldlj) << ", SPARC "
+            << measure_text(m.sparc) << "\n"
+            << "  palm path " << printed("%.3f", m.path_length) << " m, peak speed "
+            << printed("%.3f", m.peak_speed) << " m/s at " << seconds_text(m.peak_speed_time)
+            << "\n"
             << "  wrote " << args.out_dir << "/result.json and hand_path.csv\n";
   return kExitOk;
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "human_format.hpp"
 #include "hump/gen/random_scenario.hpp"
 #include "hump/io/atomic_file.hpp"
 #include "hump/io/input_error.hpp"
@@ -55,7 +56,7 @@ int run_random(const RandomArgs& args) {
                 << s.problem.scene.objects.size() - 1 << " objects on the table, " << s.attempts
                 << " draws (rejected: " << s.rejected_reach << " reach, " << s.rejected_start
                 << " start, " << s.rejected_pick << " pick, " << s.rejected_place << " place), "
-                << s.generate_ms << " ms\n";
+                << ms_text(s.generate_ms) << "\n";
   }
   return kExitOk;
 }
