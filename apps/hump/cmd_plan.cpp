@@ -51,6 +51,8 @@ int run_plan(const PlanArgs& args) {
                           rate_hz.value_or(kDefaultTrajectoryRate));
   if (!args.report_dir.empty()) write_report(args.report_dir, build_report(problem, plan));
   for (const MovementResult& m : plan.movements) {
+    const std::string where =
+        m.failure_phase + (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")");
     if (!args.quiet) {
       std::cout << m.name << " (" << to_string(m.type) << "): ";
       if (m.ok)
@@ -58,13 +60,13 @@ int run_plan(const PlanArgs& args) {
                   << seconds_text(m.measures_all_phases.duration) << ", NJS "
                   << measure_text(m.measures.njs) << ", NMU " << m.measures.nmu << "\n";
       else
-        std::cout << "FAILED in " << m.failure_phase << " (" << m.failure_nlp << ")\n";
+        std::cout << "FAILED in " << where << "\n";
     }
     // The reason is an error message: stderr, also with --quiet.
     if (!m.ok) {
       std::cout.flush();
-      std::cerr << "error: " << m.name << ": no solution in " << m.failure_phase << " ("
-                << m.failure_nlp << "): " << m.failure_reason << "\n";
+      std::cerr << "error: " << m.name << ": no solution in " << where << ": "
+                << m.failure_reason << "\n";
     }
   }
   if (!args.quiet) std::cout << "total " << ms_text(plan.solve_ms) << "\n";
