@@ -39,6 +39,9 @@ int run_plan(const PlanArgs& args) {
   // Options first: a bad one must not cost a plan, nor leave files behind.
   const std::optional<double> rate_hz = args.rate_hz();
   if (rate_hz) check_export_rate(*rate_hz);
+  if (rate_hz && args.csv_dir.empty() && args.trajectory.empty())
+    throw InputError("--rate", 0, 0, "",
+                     "has nothing to sample, expected --csv DIR or --trajectory FILE with it");
   if (!args.trajectory.empty()) check_trajectory_path(args.trajectory);
   Problem problem = read_scenario_file(args.scenario);
   apply_solver_choice(problem.settings, *solver_choice_from_string(args.solver));
@@ -82,9 +85,9 @@ Command add_plan_command(CLI::App& root) {
   sub->add_option("-o,--output", args->output, "Result file (JSON, docs/result-format.md)");
   sub->add_option("--csv", args->csv_dir, "Also write per-movement CSV files into this folder");
   args->rate_option = sub->add_option("--rate", args->rate,
-                  "Sample the CSV files and the trajectory file from the closed forms at this "
-                  "rate (Hz, in (0, 10000]); without it the CSV files hold the planner's samples "
-                  "and the trajectory file is at 100 Hz");
+                  "Sample the CSV files and the trajectory file (with --csv or --trajectory) "
+                  "from the closed forms at this rate (Hz, in (0, 10000]); without it the CSV "
+                  "files hold the planner's samples and the trajectory file is at 100 Hz");
   sub->add_option("--trajectory", args->trajectory,
                   "Also write the movements that planned as one joint trajectory (ROS "
                   "JointTrajectory fields), YAML or JSON by the extension (.yaml, .yml, .json)");

@@ -129,6 +129,12 @@ TEST(CliPlanExport, BadRateOrExtensionIsInvalidInputAndWritesNothing) {
         << r.out;
     EXPECT_FALSE(fs::exists(dir / file)) << file;
   }
+  // A rate alone samples nothing: an option that would be ignored is an error.
+  const CliRun alone = run_cli("plan " + kDrink + " -o " + out + " --rate 100");
+  EXPECT_EQ(alone.exit_code, 2) << alone.out;
+  EXPECT_NE(alone.out.find("--rate: has nothing to sample, expected --csv DIR or --trajectory"),
+            std::string::npos)
+      << alone.out;
   // Checked before planning: no result, no CSV.
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(dir / "csv"));
