@@ -2,6 +2,7 @@
 // CSV) keep full precision; only the text on the terminal is rounded.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -14,11 +15,22 @@ inline std::string printed(const char* format, double value) {
   return buffer;
 }
 
-/// A wall-clock time in ms: 3 significant digits below 100 ms ("6.69 ms", "23.4 ms"), whole
-/// ms above ("1234 ms").
+/// `digits` significant digits in fixed notation, trailing zeros kept ("19.0", "2.90",
+/// "0.472", "838"); at most 6 decimals.
+inline std::string significant(double x, int digits) {
+  if (x == 0.0 || !std::isfinite(x)) return printed("%.0f", x);
+  const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(x))));
+  const int decimals = std::clamp(digits - 1 - magnitude, 0, 6);
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);
+  return buffer;
+}
+
+/// A wall-clock time in ms: 3 significant digits, whole ms from 100 ms on ("6.69 ms",
+/// "23.4 ms", "1234 ms").
 inline std::string ms_text(double ms) {
   if (!std::isfinite(ms)) return "n/a ms";
-  return printed(std::abs(ms) >= 100.0 ? "%.0f ms" : "%.3g ms", ms);
+  return significant(ms, 3) + " ms";
 }
 
 /// A movement's time in s, to 0.01 s ("12.11 s").
@@ -27,11 +39,11 @@ inline std::string seconds_text(double s) {
   return printed("%.2f s", s);
 }
 
-/// A dimensionless measure (NJS, LDLJ, SPARC): 3 significant digits, whole numbers from 1000
-/// on ("49.3", "838", "12345", "-2.29").
+/// A dimensionless measure (NJS, LDLJ, SPARC): 3 significant digits, whole numbers from 100
+/// on ("19.0", "49.3", "838", "12345", "-2.29").
 inline std::string measure_text(double x) {
   if (!std::isfinite(x)) return "n/a";
-  return printed(std::abs(x) >= 1000.0 ? "%.0f" : "%.3g", x);
+  return significant(x, 3);
 }
 
 }  // namespace hump::cli

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -186,6 +188,14 @@ TEST(CliPlan, SummaryOnStdoutReasonsOnStderr) {
   const std::string duration = r.out.substr(at + 11, r.out.find(' ', at + 11) - at - 11);
   ASSERT_NE(duration.find('.'), std::string::npos) << r.out;
   EXPECT_EQ(duration.size() - duration.find('.'), 3u) << "0.01 s: " << r.out;
+  // The solve time: 3 significant digits (or whole ms), not the double's 6 or 17.
+  const std::size_t ok = r.out.find(": ok, ");
+  ASSERT_NE(ok, std::string::npos) << r.out;
+  const std::string ms = r.out.substr(ok + 6, r.out.find(" ms", ok) - ok - 6);
+  const std::string digits = ms.substr(ms.find_first_not_of("0."));
+  EXPECT_LE(std::count_if(digits.begin(), digits.end(), ::isdigit),
+            ms.find('.') == std::string::npos ? 9 : 3)
+      << r.out;
 
   // Invalid input: nothing on stdout, the located message on stderr.
   std::ofstream(dir / "bad.yaml") << "task: [\n";
