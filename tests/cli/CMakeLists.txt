@@ -6,3 +6,7 @@ add_dependencies(cli_test hump_cli)
 # folders, and report folders that stay whole when copied.
 hump_add_test(NAME cli_data_paths_test LABEL unit SOURCES data_paths_test.cpp)
 add_dependencies(cli_data_paths_test hump_cli)
+# `hump plan --rate / --trajectory`: what a controller gets, read back.
+hump_add_test(NAME cli_plan_export_test LABEL unit SOURCES plan_export_test.cpp)
+target_link_libraries(cli_plan_export_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+add_dependencies(cli_plan_export_test hump_cli)
