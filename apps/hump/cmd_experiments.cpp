@@ -75,7 +75,8 @@ int run_experiments(const ExperimentsArgs& args) {
     for (const MovementResult& m : plan.movements)
       if (!m.ok)
         std::cerr << "error: " << e.name << ": " << m.name << ": no solution in "
-                  << m.failure_phase << " (" << m.failure_nlp << "): " << m.failure_reason << "\n";
+                  << m.failure_phase << (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")")
+                  << ": " << m.failure_reason << "\n";
   }
   // The comparison with the sampling-based planners, when the repository's page is there (a
   // source checkout): its figure is copied next to the index, which names the page without

@@ -513,10 +513,13 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
   };
   if (solve_rounds(initial)) return finish(TargetPostureStatus::kOk, {});
   if (!solver_error.empty()) return finish(TargetPostureStatus::kSolverFailure, solver_error);
-  const std::string main_failure =
-      "solver status " + std::string(to_string(result.solve.status)) +
-      (succeeded(result.solve.status) ? " but the re-check failed" : "") +
-      "; at its end: " + describe(result.check, all);
+  // What the last solve with clearances ended in: the record describes the same solve.
+  const auto last_failure = [&] {
+    return "solver status " + std::string(to_string(result.solve.status)) +
+           (succeeded(result.solve.status) ? " but the re-check failed" : "") +
+           "; at its end: " + describe(result.check, all);
+  };
+  const std::string main_failure = last_failure();
 
   // Diagnosis: can the pose be reached within the joint limits at all, clearances aside?
   TargetPostureProblem pose_only(robot, request.start, request.hand, request.X_WP,
@@ -530,7 +533,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
     // A local solve from the start may stall far from the pose behind an obstacle (T1O2TY's
     // place transport: 283 mm off) where the posture that reaches the pose nearly clears it:
     // the same problem again from that posture. The objective is unchanged (distance to θ₀).
-    // `solve`, `check` and `record` then describe this last try; the message, the first.
+    // `solve`, `check`, `record` and the message then all describe this last try.
     const Eigen::VectorXd reaching = full.clamp_to_bounds(pose_solve.x);
     if (solve_rounds(reaching)) return finish(TargetPostureStatus::kOk, {});
     // Name the obstacle in the way: the worst pair at the posture that reaches the pose.
@@ -541,7 +544,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                 fmt(blocked.min_clearance * 1e3) + " mm of its clearance";
     return finish(TargetPostureStatus::kCollision,
                   "the pose is reachable within the joint limits, but not with the clearances" +
-                      culprit + " (" + main_failure + ")");
+                      culprit + " (from the posture that reaches it: " + last_failure() + ")");
   }
   if (pose_solve.status == SolveStatus::kInfeasible ||
       pose_solve.status == SolveStatus::kNumericalError)

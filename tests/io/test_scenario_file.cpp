@@ -223,7 +223,7 @@ TEST(ScenarioFile, DocExampleReads) {
   const Problem p = read_scenario_string(text, "example.yaml", kSource + "/docs");
   EXPECT_EQ(p.robot.name, "aros_right");
   EXPECT_EQ(p.task.size(), 3u);
-  EXPECT_DOUBLE_EQ(p.settings.obstacle_clearance, 0.05);
+  EXPECT_DOUBLE_EQ(p.settings.obstacle_clearance, 0.02);  // 20 mm, as the units say
 }
 
 TEST(ScenarioFile, TemplateOfTheBadCorpusReads) {

@@ -179,7 +179,7 @@ TEST(ClearanceSet, UprightValueAndGradientMatchFiniteDifferences) {
   Eigen::RowVectorXd row(kin.dof());
   double worst = 0.0;
   for (int trial = 0; trial < 1000; ++trial) {
-    const Eigen::VectorXd q = random_posture(m, rng);
+    const Eigen::VectorXd q = test::random_posture(m, rng);
     kin.forward(q, d);
     const Eigen::Vector3d axis = d.X_WF[static_cast<size_t>(u.frame)].linear() * u.axis_P;
     EXPECT_NEAR(set.upright_value(d), axis.z() - std::cos(kUprightNlpFraction * u.max_tilt), 1e-12);

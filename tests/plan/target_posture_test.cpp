@@ -483,6 +483,11 @@ TEST(SolveTargetPosture, TargetInsideAnObstacleIsACollision) {
   EXPECT_EQ(r.status, TargetPostureStatus::kCollision) << r.message;
   EXPECT_FALSE(r.posture.has_value());
   EXPECT_NE(r.message.find("block"), std::string::npos) << r.message;
+  // One truth: the message names the status of the solve the record describes (it named the
+  // first try's "max_iterations" while the record held the last try's "infeasible").
+  EXPECT_NE(r.message.find("solver status " + std::string(to_string(r.record.status))),
+            std::string::npos)
+      << r.message << " / record: " << to_string(r.record.status);
 }
 
 // An obstacle far from the start posture but where the arm would end up without it: the

@@ -13,7 +13,7 @@ find_program(HUMP_NODE NAMES node nodejs)
 find_program(HUMP_CHROMIUM NAMES chromium chromium-browser)
 set(viewer_dir ${PROJECT_SOURCE_DIR}/viewer)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
-set(results "${out}/drink_pick.json:${out}/pick_place_move.json")
+set(results "${out}/drink_pick.json:${out}/pick_place_move.json:${out}/drink_pick_hand_over.json")
 set(failed "${out}/T2O4TN.json")  # a result whose last movement failed
 if(NOT HUMP_NODE OR NOT HUMP_CHROMIUM)
   # Fail visibly rather than skip: CI must not pass without the browser tests.
