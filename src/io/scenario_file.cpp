@@ -182,17 +182,22 @@ Scene read_scene_part(const YamlNode& root, const std::string& base_dir) {
 }
 
 // {axis: [x, y, z] in the object's frame, max_tilt: angle in (0, 90°]}.
+// [x, y, z] of any non-zero length, normalised; `what` names it in the message ("an axis").
+Eigen::Vector3d read_unit_vector(const YamlNode& node, const std::string& what) {
+  const Eigen::Vector3d v = node.vector3(kDirectionSpec);
+  const double norm = v.norm();
+  if (!(norm >= kMinDirectionNorm))
+    node.fail("found " + what + " of length " + format_number(norm) + ", expected a non-zero " +
+              what.substr(what.find(' ') + 1) + " [x, y, z] (any length; it is normalised)");
+  return v / norm;
+}
+
 KeepUpright read_keep_upright(const YamlNode& node) {
   node.expect_map("{axis: [x, y, z] in the object's frame, max_tilt: the largest tilt from up}");
   node.check_keys({"axis", "max_tilt"});
-  const YamlNode axis = node.get("axis", "3 numbers [x, y, z]: the object's axis kept up");
-  const Eigen::Vector3d a = axis.vector3(kDirectionSpec);
-  const double norm = a.norm();
-  if (!(norm >= kMinDirectionNorm))
-    axis.fail("found an axis of length " + format_number(norm) +
-              ", expected a non-zero axis [x, y, z] (any length; it is normalised)");
   KeepUpright k;
-  k.axis_O = a / norm;
+  k.axis_O = read_unit_vector(node.get("axis", "3 numbers [x, y, z]: the object's axis kept up"),
+                              "an axis");
   k.max_tilt = node.number("max_tilt", kMaxTiltSpec);
   return k;
 }
@@ -564,15 +569,10 @@ std::string read_pick_object(const YamlNode& node, const Problem& p) {
 LinearMotion read_linear_motion(const YamlNode& node, const std::string& what) {
   node.expect_map("an " + what + ": {direction: [x, y, z] in the target frame, distance}");
   node.check_keys({"direction", "distance"});
-  const YamlNode direction =
-      node.get("direction", "3 numbers [x, y, z]: where the hand moves, in the target frame");
-  const Eigen::Vector3d d = direction.vector3(kDirectionSpec);
-  const double norm = d.norm();
-  if (!(norm >= kMinDirectionNorm))
-    direction.fail("found a direction of length " + format_number(norm) +
-                   ", expected a non-zero direction [x, y, z] (any length; it is normalised)");
   LinearMotion motion;
-  motion.direction_T = d / norm;
+  motion.direction_T = read_unit_vector(
+      node.get("direction", "3 numbers [x, y, z]: where the hand moves, in the target frame"),
+      "a direction");
   motion.distance = node.number("distance", kPositiveLengthSpec);
   return motion;
 }
