@@ -261,7 +261,7 @@ BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlann
 
     // Hand first: the phase's hand at the start's arm posture.
     Eigen::VectorXd q_hand = q;
-    q_hand.tail(RobotModel::kHandJoints) = ps.hand;
+    q_hand.tail(robot.hand_dof()) = ps.hand;
     // Straight segments checked here count as planning time, as OMPL's motion checks do.
     auto checked = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& b, double res) {
       const auto ts = std::chrono::steady_clock::now();
@@ -334,7 +334,7 @@ BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlann
     // The hand closes at the grasp.
     if (ps.hand_end) {
       Eigen::VectorXd q_end = q;
-      q_end.tail(RobotModel::kHandJoints) = *ps.hand_end;
+      q_end.tail(robot.hand_dof()) = *ps.hand_end;
       if (!checked(q, q_end, contact_resolution)) {
         r.planning_ms += ph.planning_ms;
         return fail("the hand cannot close at the " + ps.label + " (collision)");

@@ -266,7 +266,8 @@ BaselineCheck check_baseline_result(const Problem& problem, int movement,
       }
     }
     const Eigen::VectorXd& hand = ps.hand_end ? *ps.hand_end : ps.hand;
-    double posture_error = (q1.tail(RobotModel::kHandJoints) - hand).cwiseAbs().maxCoeff();
+    double posture_error =
+        hand.size() == 0 ? 0.0 : (q1.tail(robot.hand_dof()) - hand).cwiseAbs().maxCoeff();
     if (ps.arm) posture_error = std::max(posture_error, (q1.head(n) - *ps.arm).cwiseAbs().maxCoeff());
     if (!(posture_error <= o.posture_tolerance)) {
       std::snprintf(line, sizeof line, "%s: posture %.3e rad from the %s's", ps.name.c_str(),

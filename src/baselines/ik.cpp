@@ -49,7 +49,7 @@ IkResult solve_ik(const RobotModel& robot, const PostureValidity& valid,
                   const Eigen::VectorXd& seed_arm, const IkOptions& o) {
   const int n = robot.arm_dof();
   const int dof = robot.dof();
-  if (hand.size() != RobotModel::kHandJoints || seed_arm.size() != n)
+  if (hand.size() != robot.hand_dof() || seed_arm.size() != n)
     throw std::invalid_argument("solve_ik: hand must have 4 joints and the seed arm_dof");
   const Eigen::VectorXd lo = robot.q_min.head(n).array() + o.limit_margin;
   const Eigen::VectorXd hi = robot.q_max.head(n).array() - o.limit_margin;
@@ -59,7 +59,7 @@ IkResult solve_ik(const RobotModel& robot, const PostureValidity& valid,
   const Kinematics kin(robot);
   KinematicsData data = kin.make_data();
   Eigen::VectorXd q(dof);
-  q.tail(RobotModel::kHandJoints) = hand;
+  q.tail(robot.hand_dof()) = hand;
   Eigen::Matrix3Xd Jp(3, dof), Jx(3, dof), Jz(3, dof);
   Eigen::MatrixXd J(9, n);
   Eigen::VectorXd e(9);

@@ -108,14 +108,14 @@ MovementScript movement_script(const Problem& problem, const MovementSpec& spec,
     carry.push_back({state.carry_reason, state.carry_object, state.carry_reason == "lift-off",
                      false, data.X_WF[static_cast<size_t>(kin.palm_frame())].translation()});
   }
-  const Eigen::VectorXd hand_now = start.tail(RobotModel::kHandJoints);
+  const Eigen::VectorXd hand_now = start.tail(robot.hand_dof());
 
   if (spec.type == MovementType::kMove) {
     PhaseScript p;
     p.name = "transport";
     p.hand = hand_now;
     if (spec.hand) {
-      if (spec.hand->size() != RobotModel::kHandJoints)
+      if (spec.hand->size() != robot.hand_dof())
         throw std::invalid_argument("the movement's hand posture needs 4 joints");
       p.hand = *spec.hand;
     }

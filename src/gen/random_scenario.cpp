@@ -347,7 +347,7 @@ std::optional<Eigen::VectorXd> certificate(const Kinematics& kin, const RobotMod
                                            const PlannerSettings& s) {
   KinematicsData d = kin.make_data();
   for (Eigen::VectorXd q : starts) {
-    q.tail(RobotModel::kHandJoints) = hand;
+    q.tail(robot.hand_dof()) = hand;
     const std::optional<Eigen::VectorXd> answer = solve_reach(kin, robot, q, X_WP, s);
     if (!answer) continue;
     if (!clearances || clearances->size() == 0) return answer;

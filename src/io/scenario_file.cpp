@@ -614,7 +614,7 @@ MovementSpec read_movement(const YamlNode& node, const Problem& p,
         if (held)
           hand->fail("found a hand posture while the hand holds " + held_text(*held) +
                      ", expected no hand posture until the object is placed");
-        m.hand = read_joint_angles(*hand, robot, robot.arm_dof(), RobotModel::kHandJoints,
+        m.hand = read_joint_angles(*hand, robot, robot.arm_dof(), robot.hand_dof(),
                                    "[spread, f1, f2, f3]");
       }
       break;

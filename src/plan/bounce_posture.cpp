@@ -83,7 +83,8 @@ BounceVariables bounce_variables(const RobotModel& robot, MovementType type,
   if (q0.size() != dof)
     throw std::invalid_argument("bounce_variables: θ₀ has " + std::to_string(q0.size()) +
                                 " values, expected " + std::to_string(dof));
-  const int n = type == MovementType::kMove ? dof : type == MovementType::kPlace ? arm : arm + 1;
+  const bool fingers = type == MovementType::kPick && robot.hand_kind == HandKind::kBarrett;
+  const int n = type == MovementType::kMove ? dof : fingers ? arm + 1 : arm;
   BounceVariables v;
   v.map = Eigen::MatrixXd::Zero(dof, n);
   v.offset = Eigen::VectorXd::Zero(dof);
@@ -99,9 +100,10 @@ BounceVariables bounce_variables(const RobotModel& robot, MovementType type,
       }
       break;
     case MovementType::kPlace:  // the hand holds the object: no finger motion at all
-      v.offset.tail(RobotModel::kHandJoints) = q0.tail(RobotModel::kHandJoints);
+      v.offset.tail(robot.hand_dof()) = q0.tail(robot.hand_dof());
       break;
     case MovementType::kPick:  // spread 0 (offset), the three flexions on one variable
+      if (robot.hand_kind != HandKind::kBarrett) break;  // fixed fingers: nothing to move
       for (int f = 0; f < 3; ++f) v.map(robot.finger_index(f), arm) = 1.0;
       v.names.push_back("fingers");
       break;

@@ -388,7 +388,7 @@ Measures movement_measures(const Context& c, const MovementResult& m, bool with_
 
 // The robot's posture with its hand part replaced.
 Eigen::VectorXd with_hand(const RobotModel& robot, Eigen::VectorXd q, const Eigen::VectorXd& hand) {
-  q.tail(RobotModel::kHandJoints) = hand;
+  q.tail(robot.hand_dof()) = hand;
   (void)robot;
   return q;
 }
@@ -454,7 +454,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   Eigen::Isometry3d X_WT;  // target frame of the grasp or place (or move)
   double palm_distance = 0.0;
   Eigen::VectorXd hand_tran, hand_app, hand_ret;
-  const Eigen::VectorXd hand_now = state.q.tail(RobotModel::kHandJoints);
+  const Eigen::VectorXd hand_now = state.q.tail(robot.hand_dof());
   std::optional<PowerGrasp> grasp;
   const Object* object = nullptr;
   if (spec.type == MovementType::kPick) {

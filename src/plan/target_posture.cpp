@@ -69,6 +69,32 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
       .count();
 }
 
+// A URDF robot's self pairs: every sphere of one link of a pair against every sphere of the
+// other, and what the hand holds (spheres from robot_spheres on) against every link off the
+// hand.
+void add_self_pairs(const RobotModel& robot, ClearanceSet& set, int robot_spheres, int total,
+                    double clearance) {
+  const Kinematics kin(robot);
+  const std::vector<CollisionSphere>& spheres = set.spheres();
+  for (const auto& [first, second] : robot.shapes.self_pairs)
+    for (int s = 0; s < robot_spheres; ++s) {
+      if (spheres[s].link != first) continue;
+      for (int t = 0; t < robot_spheres; ++t) {
+        if (spheres[t].link != second) continue;
+        ClearancePair pair{s, 0, clearance};
+        pair.other_sphere = t;
+        set.add_pair(pair);
+      }
+    }
+  for (int s = robot_spheres; s < total; ++s)
+    for (int t = 0; t < robot_spheres; ++t) {
+      if (kin.is_hand_frame(spheres[t].a.frame)) continue;
+      ClearancePair pair{s, 0, clearance};
+      pair.other_sphere = t;
+      set.add_pair(pair);
+    }
+}
+
 }  // namespace
 
 // ---- Required palm poses --------------------------------------------------------------------
@@ -110,7 +136,7 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
   // Palm and finger spheres hang on the palm frame or beyond (hand_body starts at the wrist).
   std::vector<bool> on_hand(spheres.size(), false);
   for (int s = 0; s < robot_spheres; ++s)
-    on_hand[s] = spheres[s].a.frame >= kin.palm_frame() && spheres[s].b.frame >= kin.palm_frame();
+    on_hand[s] = kin.is_hand_frame(spheres[s].a.frame) && kin.is_hand_frame(spheres[s].b.frame);
   spheres.insert(spheres.end(), spec.held_spheres.begin(), spec.held_spheres.end());
 
   std::vector<Obstacle> obstacles = scene_obstacles(scene, robot, spec.target_object, true);
@@ -146,6 +172,10 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
       }
     }
   }
+  if (robot.is_chain()) {
+    add_self_pairs(robot, set, robot_spheres, total, settings.self_clearance);
+    return set;
+  }
   // The hand, and what it holds, against the upper arm: the arm's own links that are not
   // neighbours (the random stress found hand_body 8 mm into upper_arm on true geometry).
   const int elbow = kin.key_frame(kElbow), wrist = kin.key_frame(kWrist);
@@ -179,10 +209,10 @@ TargetPostureProblem::TargetPostureProblem(const RobotModel& robot, const Eigen:
     throw std::invalid_argument("TargetPostureProblem: start posture has " +
                                 std::to_string(start.size()) + " values, expected " +
                                 std::to_string(dof));
-  if (hand.size() != RobotModel::kHandJoints)
+  if (hand.size() != robot.hand_dof())
     throw std::invalid_argument("TargetPostureProblem: hand posture has " +
                                 std::to_string(hand.size()) + " values, expected " +
-                                std::to_string(RobotModel::kHandJoints));
+                                std::to_string(robot.hand_dof()));
   if (!(settings.position_tolerance > 0.0) || !(settings.orientation_tolerance > 0.0))
     throw std::invalid_argument(
         "TargetPostureProblem: position and orientation tolerances must be > 0");
@@ -384,6 +414,24 @@ double arm_reach(const RobotModel& robot) {
   // Frame i's origin sits √(a_i² + d_i²) from frame i−1's, whatever the joint angles; the
   // shoulder is frame 1's origin.
   double reach = 0.0;
+  if (robot.is_chain()) {
+    // Chain frames: the palm's path back to the first joint's frame (the shoulder, which no
+    // joint moves); each frame's origin sits ‖origin‖ from its parent's, plus a prismatic
+    // joint's travel.
+    const int shoulder = [&] {
+      for (std::size_t i = 0; i < robot.chain.size(); ++i)
+        if (robot.chain[i].variable >= 0) return static_cast<int>(i);
+      return 0;
+    }();
+    for (int i = static_cast<int>(robot.chain.size()) - 1; i > shoulder; i = robot.chain[i].parent) {
+      const ChainFrame& f = robot.chain[static_cast<std::size_t>(i)];
+      reach += f.origin.translation().norm();
+      if (f.type == JointType::kPrismatic)
+        reach += std::max(std::abs(robot.q_min[f.variable]), std::abs(robot.q_max[f.variable]));
+      if (f.parent < 0) break;
+    }
+    return reach;
+  }
   for (int i = 1; i < robot.arm_dof(); ++i) reach += std::hypot(robot.arm[i].a, robot.arm[i].d);
   return reach;
 }

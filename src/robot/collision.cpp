@@ -72,7 +72,7 @@ std::vector<CollisionSphere> make_collision_spheres(const RobotModel& model,
   std::vector<CollisionSphere> out;
   // Capsule axes are rigid in ARoS, so their length is read at the home posture.
   KinematicsData data = kin.make_data();
-  kin.forward(model.home, data);
+  if (!model.shapes.capsules.empty()) kin.forward(model.home, data);
   for (const CapsuleLink& c : model.shapes.capsules) {
     const auto [p0, p1] = capsule_axis(kin, data, c);
     const double length = (p1 - p0).norm();
@@ -94,6 +94,9 @@ std::vector<CollisionSphere> make_collision_spheres(const RobotModel& model,
     for (const Eigen::Vector3d& c : cover.centers)
       out.push_back({"palm", {pf, c}, {pf, c}, 0.0, cover.sphere_radius});
   }
+  // URDF robots: spheres given in their link frames.
+  for (const LinkSphere& s : model.shapes.spheres)
+    out.push_back({s.link, {s.frame, s.center_F}, {s.frame, s.center_F}, 0.0, s.radius});
   return out;
 }
 

@@ -38,12 +38,69 @@ Eigen::Isometry3d dh_transform(const DhRow& row, double theta) {
   return T;
 }
 
+Eigen::Isometry3d joint_motion(const Eigen::Vector3d& axis, bool prismatic, double value) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (prismatic)
+    T.translation() = value * axis;
+  else
+    T.linear() = Eigen::AngleAxisd(value, axis).toRotationMatrix();
+  return T;
+}
+
+namespace {
+
+// Chain (URDF) layout: frame 0 the base, 1 + i the model's chain[i], the last one the palm.
+void build_chain(const RobotModel& model, std::vector<KinematicFrame>& frames,
+                 std::vector<int>& key_frames, std::vector<bool>& hand_frames) {
+  std::vector<int> joint_frames;  // frame of each posture variable, in order
+  for (std::size_t i = 0; i < model.chain.size(); ++i) {
+    const ChainFrame& c = model.chain[i];
+    if (c.parent >= static_cast<int>(i))
+      throw std::invalid_argument("Kinematics: chain frame " + c.link +
+                                  " comes before its parent");
+    KinematicFrame f;
+    f.parent = c.parent + 1;
+    f.chain = true;
+    f.origin = c.origin;
+    f.axis = c.axis;
+    f.prismatic = c.type == JointType::kPrismatic;
+    f.joint = c.type == JointType::kFixed ? -1 : c.variable;
+    if (f.joint >= 0) joint_frames.push_back(static_cast<int>(frames.size()));
+    frames.push_back(f);
+  }
+  const int n = static_cast<int>(joint_frames.size());
+  const int palm = static_cast<int>(frames.size()) - 1;
+  // Shoulder: the first joint's frame, which no joint moves; elbow and wrist by position in
+  // the chain (a 7-DOF arm's 4th and 6th joints, a 6-DOF arm's 3rd and 5th).
+  key_frames = {joint_frames[0], joint_frames[static_cast<std::size_t>((n - 1) / 2)],
+                joint_frames[static_cast<std::size_t>(n - 2)], palm};
+  for (int k = 0; k < 12; ++k) key_frames.push_back(palm);
+  // The hand: the hand frame's parent link and everything below it.
+  hand_frames.assign(frames.size(), false);
+  const int tip = frames[static_cast<std::size_t>(palm)].parent;
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    for (int a = static_cast<int>(f); a > 0; a = frames[static_cast<std::size_t>(a)].parent)
+      if (a == tip) hand_frames[f] = true;
+}
+
+}  // namespace
+
 Kinematics::Kinematics(const RobotModel& model)
     : arm_dof_(model.arm_dof()), dof_(model.dof()) {
+  base_pose_ = model.X_WB;
+  frames_.push_back(KinematicFrame{});
+  if (model.is_chain()) {
+    if (arm_dof_ < 2) throw std::invalid_argument("Kinematics: an arm needs at least 2 joints");
+    build_chain(model, frames_, key_frames_, hand_frames_);
+    palm_frame_ = frame_count() - 1;
+    chains_.resize(frames_.size());
+    for (int f = 0; f < frame_count(); ++f)
+      for (int a = f; a >= 0; a = frames_[a].parent)
+        if (frames_[a].joint >= 0) chains_[f].push_back(a);
+    return;
+  }
   if (arm_dof_ < 5) throw std::invalid_argument("Kinematics: an arm needs at least 5 joints");
   // Frame 0: the arm base, fixed in the world.
-  KinematicFrame base;
-  frames_.push_back(base);
   for (int i = 0; i < arm_dof_; ++i)
     frames_.push_back({.parent = i, .row = model.arm[i], .joint = i, .coupling = 1.0});
 
@@ -78,7 +135,9 @@ Kinematics::Kinematics(const RobotModel& model)
   key_frames_ = {1, 3, 5, palm};
   for (int k = 0; k < 3; ++k)
     for (int p = 0; p < 4; ++p) key_frames_.push_back(arm_dof_ + 1 + 4 * k + p);
-  base_pose_ = model.X_WB;
+  palm_frame_ = palm;
+  hand_frames_.assign(frames_.size(), false);
+  for (int f = palm; f < frame_count(); ++f) hand_frames_[static_cast<std::size_t>(f)] = true;
 }
 
 KinematicsData Kinematics::make_data() const {
@@ -95,6 +154,12 @@ void Kinematics::forward(const Eigen::VectorXd& q, KinematicsData& data) const {
   data.X_WF[0] = base_pose_;
   for (int f = 1; f < frame_count(); ++f) {
     const KinematicFrame& fr = frames_[f];
+    if (fr.chain) {
+      data.X_WF[f] = data.X_WF[fr.parent] * fr.origin;
+      if (fr.joint >= 0)
+        data.X_WF[f] = data.X_WF[f] * joint_motion(fr.axis, fr.prismatic, fr.coupling * q[fr.joint]);
+      continue;
+    }
     double theta = fr.row.theta_offset;
     if (fr.joint >= 0) theta += fr.coupling * q[fr.joint];
     data.X_WF[f] = data.X_WF[fr.parent] * dh_transform(fr.row, theta);
@@ -107,6 +172,12 @@ void Kinematics::point_jacobian(const KinematicsData& data, int frame, const Eig
   // A revolute joint about z_a through o_a moves p with z_a × (p − o_a), scaled by the coupling.
   for (int a : chains_[frame]) {
     const auto& X = data.X_WF[a];
+    const KinematicFrame& fr = frames_[a];
+    if (fr.chain) {
+      const Eigen::Vector3d axis_W = X.linear() * fr.axis;
+      J.col(fr.joint) += fr.coupling * (fr.prismatic ? axis_W : axis_W.cross(p_W - X.translation()));
+      continue;
+    }
     const Eigen::Vector3d z = X.linear().col(2);
     J.col(frames_[a].joint) += frames_[a].coupling * z.cross(p_W - X.translation());
   }
@@ -116,6 +187,11 @@ void Kinematics::axis_jacobian(const KinematicsData& data, int frame, const Eige
                                Eigen::Ref<Eigen::Matrix3Xd> J) const {
   J.setZero();
   for (int a : chains_[frame]) {
+    const KinematicFrame& fr = frames_[a];
+    if (fr.chain) {
+      if (!fr.prismatic) J.col(fr.joint) += fr.coupling * (data.X_WF[a].linear() * fr.axis).cross(u_W);
+      continue;
+    }
     const Eigen::Vector3d z = data.X_WF[a].linear().col(2);
     J.col(frames_[a].joint) += frames_[a].coupling * z.cross(u_W);
   }

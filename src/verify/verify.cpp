@@ -124,7 +124,7 @@ std::vector<std::pair<std::string, Requirement>> requirements(const Problem& pro
                                                               const std::optional<Held>& held,
                                                               std::optional<PowerGrasp>& grasp) {
   const RobotModel& robot = problem.robot;
-  const Eigen::VectorXd hand_now = q_now.tail(RobotModel::kHandJoints);
+  const Eigen::VectorXd hand_now = q_now.tail(robot.hand_dof());
   std::vector<std::pair<std::string, Requirement>> out;
   if (spec.type == MovementType::kMove) {
     Requirement r;
@@ -196,7 +196,9 @@ PoseCheck check_pose(const Requirement& r, const Eigen::VectorXd& q, const Eigen
   PoseCheck c;
   c.target = r.label;
   const int n = problem.robot.arm_dof();
-  c.posture_error = (q.tail(RobotModel::kHandJoints) - r.hand).cwiseAbs().maxCoeff();
+  c.posture_error = r.hand.size() == 0
+                        ? 0.0
+                        : (q.tail(problem.robot.hand_dof()) - r.hand).cwiseAbs().maxCoeff();
   if (r.arm) c.posture_error = std::max(c.posture_error, (q.head(n) - *r.arm).cwiseAbs().maxCoeff());
   if (r.X_WP) {
     c.has_pose = true;

@@ -27,13 +27,18 @@ enum FingerPoint : int { kBase = 0, kKnuckle = 1, kDistal = 2, kTip = 3 };
 /// Name of a key point ("shoulder", "f2_tip", ...).
 std::string_view key_point_name(int key);
 
-/// One frame of the tree. Its transform from the parent is the modified D-H row with
-/// theta = row.theta_offset + coupling * q[joint] (joint < 0: fixed frame).
+/// One frame of the tree. A D-H frame's transform from its parent is the modified D-H row with
+/// theta = row.theta_offset + coupling * q[joint]; a chain frame's (URDF) is origin · motion,
+/// the motion a turn about or a shift along `axis` by coupling * q[joint]. joint < 0: fixed.
 struct KinematicFrame {
   int parent = -1;  ///< -1: the world
   DhRow row;
   int joint = -1;
   double coupling = 1.0;
+  bool chain = false;  ///< a URDF chain frame: origin and axis below, not row
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  bool prismatic = false;
 };
 
 /// Workspace for one posture: world poses of every frame.
@@ -43,15 +48,20 @@ struct KinematicsData {
 
 class Kinematics {
  public:
-  /// Frame layout: 0 = arm base (fixed, X_WB); 1..n = arm frames; then four frames per
-  /// finger (base, knuckle, distal joint, tip) hung on frame n (the palm).
+  /// Frame layout, D-H arms: 0 = arm base (fixed, X_WB); 1..n = arm frames; then four frames
+  /// per finger (base, knuckle, distal joint, tip) hung on frame n (the palm). Chain (URDF)
+  /// arms: 0 = arm base; 1 + i = model.chain[i]; the palm is the last (the hand frame), and
+  /// every key point of the arm is a joint's frame (finger key points are the palm).
   explicit Kinematics(const RobotModel& model);
 
   int dof() const { return dof_; }
   int arm_dof() const { return arm_dof_; }
   int frame_count() const { return static_cast<int>(frames_.size()); }
   const KinematicFrame& frame(int f) const { return frames_[f]; }
-  int palm_frame() const { return arm_dof_; }
+  int palm_frame() const { return palm_frame_; }
+  /// Whether a frame moves with the hand: the palm and what hangs on it (D-H), or the frames
+  /// at or below the hand's link (chain).
+  bool is_hand_frame(int f) const { return hand_frames_[static_cast<std::size_t>(f)]; }
   /// Frame whose origin is the key point.
   int key_frame(int key) const { return key_frames_[key]; }
 
@@ -80,12 +90,17 @@ class Kinematics {
   std::vector<KinematicFrame> frames_;
   std::vector<std::vector<int>> chains_;  ///< per frame: ancestors with a joint, incl. itself
   std::vector<int> key_frames_;
+  std::vector<bool> hand_frames_;
   Eigen::Isometry3d base_pose_ = Eigen::Isometry3d::Identity();
+  int palm_frame_ = 0;
   int arm_dof_ = 0;
   int dof_ = 0;
 };
 
 /// The modified D-H transform of one row at joint angle theta (rad).
 Eigen::Isometry3d dh_transform(const DhRow& row, double theta);
+
+/// A chain frame's motion: a turn by `value` rad about `axis` or a shift by `value` m along it.
+Eigen::Isometry3d joint_motion(const Eigen::Vector3d& axis, bool prismatic, double value);
 
 }  // namespace hump

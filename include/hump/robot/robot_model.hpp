@@ -1,11 +1,13 @@
-// The robot: a serial arm from modified (Craig) Denavit–Hartenberg parameters with a
-// Barrett hand at its last frame, joint limits, speed limits and the collision description.
+// The robot: a serial arm — from modified (Craig) Denavit–Hartenberg parameters with a
+// Barrett hand at its last frame (ARoS), or a chain of joints read from a URDF with a parallel
+// gripper — with joint limits, speed limits and the collision description.
 // Immutable model data only; kinematic results live in KinematicsData (kinematics.hpp).
 #pragma once
 
 #include <Eigen/Geometry>
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hump {
@@ -17,6 +19,57 @@ struct DhRow {
   double a = 0.0;             ///< m
   double d = 0.0;             ///< m
   double theta_offset = 0.0;  ///< rad
+};
+
+/// How a chain joint moves its child frame: about `axis` (revolute), along it (prismatic), or
+/// not at all (fixed).
+enum class JointType { kRevolute, kPrismatic, kFixed };
+
+/// One frame of a chain read from a URDF: its pose in its parent frame at q = 0 (`origin`),
+/// then a motion q·axis (axis a unit vector in this frame). Chain frames are ordered so that a
+/// parent comes before its children; every link of the robot below the base is one frame.
+struct ChainFrame {
+  std::string link;            ///< the URDF link this frame is the origin of
+  std::string joint;           ///< the URDF joint that carries it ("" for the hand frame)
+  int parent = -1;             ///< index into RobotModel::chain; −1: the arm base
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  JointType type = JointType::kFixed;
+  int variable = -1;           ///< posture index of its joint (−1: fixed)
+};
+
+/// A sphere fixed in a link's frame (the planner's model of a URDF robot).
+struct LinkSphere {
+  std::string link;
+  int frame = 0;  ///< kinematic frame (Kinematics: 0 = base, 1 + i = chain[i])
+  Eigen::Vector3d center_F = Eigen::Vector3d::Zero();
+  double radius = 0.0;  ///< m
+};
+
+/// A triangle mesh in its link's frame (m), as read from a collision mesh file.
+struct TriangleMesh {
+  std::string file;
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+};
+
+/// One true collision shape of a URDF link, for exact checking.
+struct LinkGeometry {
+  enum class Kind { kBox, kCylinder, kSphere, kMesh };
+  std::string link;
+  int frame = 0;  ///< kinematic frame, as LinkSphere::frame
+  Eigen::Isometry3d X_FG = Eigen::Isometry3d::Identity();  ///< shape centre in the frame
+  Kind kind = Kind::kBox;
+  /// Box: full side lengths; cylinder: (radius, length along z, 0); sphere: (radius, 0, 0).
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();
+  TriangleMesh mesh;  ///< kMesh only
+};
+
+/// A parallel gripper at the hand frame: two fingers `width` apart (m) — fixed fingers, as the
+/// MotionBenchMaker robots have — and the depth from the hand frame to the fingertips' middle.
+struct ParallelGripper {
+  double width = 0.0;  ///< finger separation, m
+  double depth = 0.0;  ///< m along the hand frame's z (the approach axis)
 };
 
 /// Barrett hand geometry (three fingers, four joints: spread + one flexion per finger; the
@@ -65,15 +118,29 @@ struct LinkShapes {
   std::vector<CapsuleLink> capsules;  ///< arm links and phalanges
   PalmBox palm;
   std::vector<BodyBox> body;  ///< static parts (torso)
+  /// URDF robots: the planner's spheres (from a spherized URDF, or covering `geometry`), the
+  /// true shapes, and the pairs of links that may collide with each other.
+  std::vector<LinkSphere> spheres;
+  std::vector<LinkGeometry> geometry;
+  std::vector<std::pair<std::string, std::string>> self_pairs;
 };
 
-/// A complete arm–hand robot. Postures are vectors of `dof()` angles: the arm joints first,
-/// then the hand (spread, finger 1, finger 2, finger 3 proximal flexions), all in rad.
+/// The hand at the end of the arm.
+enum class HandKind { kBarrett, kParallelGripper };
+
+/// A complete arm–hand robot. Postures are vectors of `dof()` values: the arm joints first
+/// (rad, or m for a prismatic joint), then the hand's (Barrett: spread, finger 1, finger 2,
+/// finger 3 proximal flexions, rad; a gripper with fixed fingers has none).
 struct RobotModel {
   std::string name;
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();  ///< world → arm base
-  std::vector<DhRow> arm;                                   ///< one row per arm joint
+  std::vector<DhRow> arm;      ///< D-H arms: one row per arm joint
+  std::vector<ChainFrame> chain;  ///< URDF arms (then `arm` is empty); the last is the hand
+  HandKind hand_kind = HandKind::kBarrett;
   BarrettHand hand;
+  ParallelGripper gripper;
+  /// Named postures (SRDF group states), full dof() vectors.
+  std::vector<std::pair<std::string, Eigen::VectorXd>> named_postures;
   Eigen::VectorXd q_min;      ///< rad, size dof()
   Eigen::VectorXd q_max;      ///< rad, size dof()
   Eigen::VectorXd omega_max;  ///< rad/s, size dof()
@@ -89,9 +156,16 @@ struct RobotModel {
   /// for the hand. May be empty in a model built in code: joint_name() gives the defaults.
   std::vector<std::string> joint_names;
 
-  static constexpr int kHandJoints = 4;
-  int arm_dof() const { return static_cast<int>(arm.size()); }
-  int dof() const { return arm_dof() + kHandJoints; }
+  static constexpr int kHandJoints = 4;  ///< the Barrett hand's
+  bool is_chain() const { return !chain.empty(); }
+  int arm_dof() const {
+    if (chain.empty()) return static_cast<int>(arm.size());
+    int n = 0;
+    for (const ChainFrame& f : chain) n += f.variable >= 0 ? 1 : 0;
+    return n;
+  }
+  int hand_dof() const { return hand_kind == HandKind::kBarrett ? kHandJoints : 0; }
+  int dof() const { return arm_dof() + hand_dof(); }
   int spread_index() const { return arm_dof(); }
   int finger_index(int finger) const { return arm_dof() + 1 + finger; }
   /// The name of posture entry i: joint_names[i] when given, else the default above.
@@ -99,6 +173,12 @@ struct RobotModel {
     if (i >= 0 && static_cast<std::size_t>(i) < joint_names.size())
       return joint_names[static_cast<std::size_t>(i)];
     return default_joint_name(arm_dof(), i);
+  }
+  /// A named posture, or null.
+  const Eigen::VectorXd* find_posture(const std::string& posture_name) const {
+    for (const auto& [n, q] : named_postures)
+      if (n == posture_name) return &q;
+    return nullptr;
   }
   /// `joint_<i+1>` for an arm joint (i < arm_dof), `spread`, `f1`, `f2`, `f3` for the hand.
   static std::string default_joint_name(int arm_dof, int i) {
