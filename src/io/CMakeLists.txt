@@ -11,3 +11,5 @@ target_sources(hump PRIVATE scenario_file.cpp result_json.cpp result_csv.cpp)
 target_sources(hump PRIVATE trajectory_export.cpp)
 # Reading a result document back into a Plan (hump verify).
 target_sources(hump PRIVATE result_reader.cpp)
+# MotionBenchMaker problems (MoveIt scene and request messages as YAML) and their folders.
+target_sources(hump PRIVATE mbm_problem.cpp)

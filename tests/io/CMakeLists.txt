@@ -11,3 +11,5 @@ target_link_libraries(io_scenario_test PRIVATE nlohmann_json::nlohmann_json)
 # Trajectories at a controller's rate (sampling, the JointTrajectory file read back).
 hump_add_test(NAME io_trajectory_test LABEL unit SOURCES test_trajectory_export.cpp)
 target_link_libraries(io_trajectory_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+# MotionBenchMaker problems: templates, folder listing, and the real problem sets when present.
+hump_add_test(NAME io_mbm_test LABEL unit SOURCES test_mbm_problem.cpp)

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hump/io/input_error.hpp"
+#include "hump/io/mbm_problem.hpp"
 #include "hump/io/robot_file.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/io/scene_file.hpp"
@@ -26,8 +27,13 @@ void read_by_prefix(const std::string& path) {
     read_scene_file(path);
   else if (name.starts_with("scenario_"))
     read_scenario_file(path);
+  else if (name.starts_with("mbm_scene_"))
+    read_mbm_scene(path);
+  else if (name.starts_with("mbm_request_"))
+    read_mbm_request(path);
   else
-    FAIL() << name << ": corpus files must start with robot_, scene_ or scenario_";
+    FAIL() << name << ": corpus files must start with robot_, scene_, scenario_, mbm_scene_ or "
+                      "mbm_request_";
 }
 
 struct BadCase {
@@ -186,6 +192,40 @@ const BadCase kCases[] = {
   {"scenario_scene_not_found", 5, 15, "scene.file", "found no scene file \"no_such_scene.yaml\""},
   {"scenario_place_other_object", 27, 13, "task[1].object", "found \"table\", expected \"bottle\" (picked in movement \"pick\" at line 20), the object the hand holds"},
   {"scenario_alias_bomb", 5, 11, "objects[0]", "found a sequence of 9 items, expected an object"},
+  // --- MotionBenchMaker scene and request files (templates tests/io/data/mbm_*_minimal.yaml) ---
+  {"mbm_request_duplicate_goal_joint", 11, 21, "goal_constraints[0].joint_constraints[1].joint_name", "found \"j1\" again (first at line 8), expected a unique joint name"},
+  {"mbm_request_duplicate_joint", 17, 20, "start_state.joint_state.name[2]", "found \"j1\" again (first at line 17, column 12), expected a unique joint name"},
+  {"mbm_request_empty_goal", 6, 19, "goal_constraints", "found a sequence of 0 items, expected a sequence of at least one goal constraint"},
+  {"mbm_request_length_mismatch", 16, 15, "start_state.joint_state.position", "found a sequence of 3 items, expected a sequence of 4 positions, one per name (name has 4)"},
+  {"mbm_request_missing_goal", 3, 1, "goal_constraints", "missing field, expected a sequence of goal constraints"},
+  {"mbm_request_missing_goal_position", 8, 9, "goal_constraints[0].joint_constraints[0].position", "missing field, expected the joint's goal position in rad (or m)"},
+  {"mbm_request_names_not_list", 17, 11, "start_state.joint_state.name", "found \"j1\", expected a sequence of joint names"},
+  {"mbm_request_nan_goal", 13, 19, "goal_constraints[0].joint_constraints[2].position", "found .nan (not a number), expected a finite number within [-12.5664, 12.5664]"},
+  {"mbm_request_negative_time", 5, 24, "allowed_planning_time", "found -1, expected a number within (0, 1e+06]"},
+  {"mbm_request_pose_goal", 8, 7, "goal_constraints[0].position_constraints", "found a sequence of 1 item, expected none (only joint constraints are read)"},
+  {"mbm_request_string_position", 16, 27, "start_state.joint_state.position[2]", "found \"abc\", expected a number within [-12.5664, 12.5664]"},
+  {"mbm_request_unknown_goal_joint", 12, 21, "goal_constraints[0].joint_constraints[2].joint_name", "found \"j4\", expected a joint of start_state.joint_state: j1, j2, j3 or finger"},
+  {"mbm_scene_acm_asymmetric", 10, 14, "allowed_collision_matrix.entry_values[2][1]", "found true for (panda_link1, panda_link0) but false for (panda_link0, panda_link1) at line 9, expected a"},
+  {"mbm_scene_acm_not_bool", 9, 15, "allowed_collision_matrix.entry_values[1][1]", "found \"no\", expected true or false"},
+  {"mbm_scene_acm_rows", 8, 5, "allowed_collision_matrix.entry_values", "found a sequence of 2 items, expected a sequence of 3 rows, one per entry name"},
+  {"mbm_scene_cylinder_dimensions", 19, 23, "world.collision_objects[0].primitives[0].dimensions", "found a sequence of 1 item, expected 2 numbers [height, radius] for a cylinder, each a length in m within (0,"},
+  {"mbm_scene_duplicate_id", 20, 11, "world.collision_objects[1].id", "found \"can\" again (first at line 13), expected a unique object id"},
+  {"mbm_scene_mesh", 22, 9, "world.collision_objects[1].meshes", "found a sequence of 1 item, expected none (meshes are not read: primitives only)"},
+  {"mbm_scene_missing_orientation", 30, 11, "world.collision_objects[1].primitive_poses[0].orientation", "missing field, expected a quaternion [x, y, z, w]"},
+  {"mbm_scene_missing_world", 3, 1, "world", "missing field, expected a map with collision_objects"},
+  {"mbm_scene_name_clash", 20, 11, "world.collision_objects[1].id", "found \"shelf\", whose primitive 1 is named \"shelf#1\" like the object at line 13, expected ids that give unique"},
+  {"mbm_scene_nan_position", 15, 27, "world.collision_objects[0].primitive_poses[0].position[1]", "found .nan (not a number), expected a finite length in m within [-100, 100]"},
+  {"mbm_scene_nan_quaternion", 31, 28, "world.collision_objects[1].primitive_poses[0].orientation[1]", "found .nan (not a number), expected a finite number"},
+  {"mbm_scene_negative_dimension", 26, 29, "world.collision_objects[1].primitives[0].dimensions[1]", "found -0.7, expected a length in m within (0, 100]"},
+  {"mbm_scene_no_primitives", 17, 19, "world.collision_objects[0].primitives", "found a sequence of 0 items, expected a sequence of at least one primitive"},
+  {"mbm_scene_poses_count", 30, 9, "world.collision_objects[1].primitive_poses", "found a sequence of 1 item, expected a sequence of 2 poses, one per primitive (primitives has 2)"},
+  {"mbm_scene_quoted_dimension", 19, 30, "world.collision_objects[0].primitives[0].dimensions[1]", "found the string \"0.03\", expected a length in m within (0, 100] (write numbers without quotes)"},
+  {"mbm_scene_sphre_type", 27, 17, "world.collision_objects[1].primitives[1].type", "found \"sphre\" (did you mean \"sphere\"?), expected a primitive type: box, cylinder or sphere"},
+  {"mbm_scene_unknown_field", 14, 7, "world.collision_objects[0].primitve_poses", "unknown field \"primitve_poses\" (did you mean \"primitive_poses\"?), expected one of header, id, pose, type,"},
+  {"mbm_scene_unknown_top_level", 11, 1, "wrld", "unknown field \"wrld\" (did you mean \"world\"?), expected one of name, robot_state, robot_model_name,"},
+  {"mbm_scene_unknown_type", 27, 17, "world.collision_objects[1].primitives[1].type", "found \"cone\", expected a primitive type: box, cylinder or sphere"},
+  {"mbm_scene_wrong_type_objects", 12, 22, "world.collision_objects", "found \"can\", expected a sequence of collision objects"},
+  {"mbm_scene_zero_quaternion", 31, 24, "world.collision_objects[1].primitive_poses[0].orientation", "found a quaternion of norm 0, expected a non-zero quaternion [x, y, z, w] (it is normalised)"},
 };
 // clang-format on
 
@@ -227,6 +267,8 @@ TEST(BadInputCorpus, TemplatesAreValid) {
   EXPECT_EQ(scene.targets.size(), 1u);
   const Problem scenario = read_scenario_file(kDataDir + "scenario_minimal.yaml");
   EXPECT_EQ(scenario.task.size(), 3u);
+  EXPECT_EQ(read_mbm_scene(kDataDir + "mbm_scene_minimal.yaml").scene.objects.size(), 3u);
+  EXPECT_EQ(read_mbm_request(kDataDir + "mbm_request_minimal.yaml").goal.size(), 3u);
 }
 
 TEST(BadInput, MissingFileHasNoLine) {
