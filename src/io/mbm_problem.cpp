@@ -29,27 +29,42 @@ namespace fs = std::filesystem;
 
 // Fields of the messages, as MoveIt defines them: anything else is a typo or a newer message
 // this reader does not know, and is reported rather than skipped.
-const std::vector<std::string_view> kPlanningSceneKeys = {
-    "name",        "robot_state",  "robot_model_name", "fixed_frame_transforms",
-    "allowed_collision_matrix",    "link_padding",     "link_scale",
-    "object_colors", "world",      "is_diff"};
+const std::vector<std::string_view> kPlanningSceneKeys = {"name",
+                                                          "robot_state",
+                                                          "robot_model_name",
+                                                          "fixed_frame_transforms",
+                                                          "allowed_collision_matrix",
+                                                          "link_padding",
+                                                          "link_scale",
+                                                          "object_colors",
+                                                          "world",
+                                                          "is_diff"};
 const std::vector<std::string_view> kWorldKeys = {"collision_objects", "octomap"};
 const std::vector<std::string_view> kCollisionObjectKeys = {
-    "header",    "id",          "pose",      "type",          "primitives",
-    "primitive_poses", "meshes", "mesh_poses", "planes",      "plane_poses",
-    "subframe_names",  "subframe_poses",       "operation"};
+    "header",   "id",         "pose",   "type",        "primitives",     "primitive_poses",
+    "meshes",   "mesh_poses", "planes", "plane_poses", "subframe_names", "subframe_poses",
+    "operation"};
 const std::vector<std::string_view> kPrimitiveTypes = {"box", "cylinder", "sphere"};
 const std::vector<std::string_view> kAcmKeys = {"entry_names", "entry_values",
                                                 "default_entry_names", "default_entry_values"};
-const std::vector<std::string_view> kRequestKeys = {
-    "workspace_parameters",   "start_state",     "goal_constraints",
-    "path_constraints",       "trajectory_constraints", "reference_trajectories",
-    "pipeline_id",            "planner_id",      "group_name",
-    "num_planning_attempts",  "allowed_planning_time",  "max_velocity_scaling_factor",
-    "max_acceleration_scaling_factor", "cartesian_speed_end_effector_link",
-    "cartesian_speed_limited_link",    "max_cartesian_speed"};
-const std::vector<std::string_view> kRobotStateKeys = {
-    "joint_state", "multi_dof_joint_state", "attached_collision_objects", "is_diff"};
+const std::vector<std::string_view> kRequestKeys = {"workspace_parameters",
+                                                    "start_state",
+                                                    "goal_constraints",
+                                                    "path_constraints",
+                                                    "trajectory_constraints",
+                                                    "reference_trajectories",
+                                                    "pipeline_id",
+                                                    "planner_id",
+                                                    "group_name",
+                                                    "num_planning_attempts",
+                                                    "allowed_planning_time",
+                                                    "max_velocity_scaling_factor",
+                                                    "max_acceleration_scaling_factor",
+                                                    "cartesian_speed_end_effector_link",
+                                                    "cartesian_speed_limited_link",
+                                                    "max_cartesian_speed"};
+const std::vector<std::string_view> kRobotStateKeys = {"joint_state", "multi_dof_joint_state",
+                                                       "attached_collision_objects", "is_diff"};
 const std::vector<std::string_view> kJointStateKeys = {"header", "name", "position", "velocity",
                                                        "effort"};
 const std::vector<std::string_view> kConstraintsKeys = {
@@ -145,15 +160,17 @@ Eigen::Isometry3d read_ros_pose(const YamlNode& node) {
 
 // shape_msgs/SolidPrimitive: type and dimensions (m).
 Shape read_primitive(const YamlNode& node) {
-  node.expect_map("a primitive: {type: box, dimensions: [x, y, z]}, {type: cylinder, "
-                  "dimensions: [height, radius]} or {type: sphere, dimensions: [radius]}");
+  node.expect_map(
+      "a primitive: {type: box, dimensions: [x, y, z]}, {type: cylinder, "
+      "dimensions: [height, radius]} or {type: sphere, dimensions: [radius]}");
   node.check_keys({"type", "dimensions"});
   const YamlNode type_node = node.get("type", "the primitive type: box, cylinder or sphere");
   const std::string type = type_node.string("the primitive type: box, cylinder or sphere");
   if (std::find(kPrimitiveTypes.begin(), kPrimitiveTypes.end(), type) == kPrimitiveTypes.end())
     type_node.fail_unknown_name(kPrimitiveTypes, "a primitive type");
-  const char* names = type == "box" ? "[x, y, z]" : type == "cylinder" ? "[height, radius]"
-                                                                       : "[radius]";
+  const char* names = type == "box"        ? "[x, y, z]"
+                      : type == "cylinder" ? "[height, radius]"
+                                           : "[radius]";
   const std::size_t n = type == "box" ? 3 : type == "cylinder" ? 2 : 1;
   const std::string expected = std::to_string(n) + (n == 1 ? " number " : " numbers ") + names +
                                " for a " + type + ", each " + node.describe(kPositiveLengthSpec);
@@ -187,12 +204,13 @@ void read_collision_object(const YamlNode& node, std::vector<Seen>& names,
   const YamlNode prims_node = node.get("primitives", "a sequence of primitives");
   const std::vector<YamlNode> prims = prims_node.items("a sequence of primitives");
   if (prims.empty()) prims_node.fail_expected("a sequence of at least one primitive");
-  const YamlNode poses_node = node.get(
-      "primitive_poses", "a sequence of " + std::to_string(prims.size()) + " poses, one per primitive");
-  const std::vector<YamlNode> poses = poses_node.items(
-      prims.size(), "a sequence of " + std::to_string(prims.size()) +
-                        " poses, one per primitive (primitives has " +
-                        std::to_string(prims.size()) + ")");
+  const YamlNode poses_node =
+      node.get("primitive_poses",
+               "a sequence of " + std::to_string(prims.size()) + " poses, one per primitive");
+  const std::vector<YamlNode> poses =
+      poses_node.items(prims.size(), "a sequence of " + std::to_string(prims.size()) +
+                                         " poses, one per primitive (primitives has " +
+                                         std::to_string(prims.size()) + ")");
   for (std::size_t i = 0; i < prims.size(); ++i) {
     Object o;
     o.name = i == 0 ? id : id + "#" + std::to_string(i);
@@ -201,9 +219,9 @@ void read_collision_object(const YamlNode& node, std::vector<Seen>& names,
         if (i == 0)
           id_node.fail("found \"" + id + "\" again (first at " + first_at(other, id_node) +
                        "), expected a unique object id");
-        id_node.fail("found \"" + id + "\", whose primitive " + std::to_string(i) +
-                     " is named \"" + o.name + "\" like the object at " +
-                     first_at(other, id_node) + ", expected ids that give unique names");
+        id_node.fail("found \"" + id + "\", whose primitive " + std::to_string(i) + " is named \"" +
+                     o.name + "\" like the object at " + first_at(other, id_node) +
+                     ", expected ids that give unique names");
       }
     names.push_back({o.name, id_node.line(), id_node.column()});
     o.shape = read_primitive(prims[i]);
@@ -230,8 +248,8 @@ std::vector<std::pair<std::string, std::string>> read_acm(const YamlNode& node) 
       node.get("entry_values", rows_expected).items(n, rows_expected);
   std::vector<std::vector<bool>> value(n, std::vector<bool>(n));
   for (std::size_t i = 0; i < n; ++i) {
-    const std::vector<YamlNode> row = rows[i].items(
-        n, "a row of " + std::to_string(n) + " booleans, one per entry name");
+    const std::vector<YamlNode> row =
+        rows[i].items(n, "a row of " + std::to_string(n) + " booleans, one per entry name");
     for (std::size_t j = 0; j < n; ++j) value[i][j] = row[j].boolean();
   }
   std::vector<std::pair<std::string, std::string>> pairs;
@@ -272,9 +290,9 @@ MbmJointValues read_joint_state(const YamlNode& node) {
   node.check_keys(kJointStateKeys);
   const YamlNode names_node = node.get("name", "a sequence of joint names");
   const std::vector<YamlNode> names = names_node.items("a sequence of joint names");
-  const std::string positions_expected =
-      "a sequence of " + std::to_string(names.size()) + " positions, one per name (name has " +
-      std::to_string(names.size()) + ")";
+  const std::string positions_expected = "a sequence of " + std::to_string(names.size()) +
+                                         " positions, one per name (name has " +
+                                         std::to_string(names.size()) + ")";
   const std::vector<YamlNode> positions =
       node.get("position", positions_expected).items(names.size(), positions_expected);
   std::vector<Seen> seen;
@@ -290,7 +308,8 @@ MbmJointValues read_joint_state(const YamlNode& node) {
 MbmJointValues read_joint_goal(const YamlNode& node, const MbmJointValues& start) {
   node.expect_map("goal constraints: a map with joint_constraints");
   node.check_keys(kConstraintsKeys);
-  for (const char* key : {"position_constraints", "orientation_constraints", "visibility_constraints"})
+  for (const char* key :
+       {"position_constraints", "orientation_constraints", "visibility_constraints"})
     expect_empty(node, key, "only joint constraints are read");
   const YamlNode list = node.get("joint_constraints", "a sequence of joint constraints");
   const std::vector<YamlNode> items = list.items("a sequence of joint constraints");
@@ -302,8 +321,8 @@ MbmJointValues read_joint_goal(const YamlNode& node, const MbmJointValues& start
     item.check_keys(kJointConstraintKeys);
     const YamlNode name_node = item.get("joint_name", "the name of a joint of the start state");
     const std::string name = read_unique(name_node, seen, "joint name");
-    const bool known = std::any_of(start.begin(), start.end(),
-                                   [&](const auto& jv) { return jv.first == name; });
+    const bool known =
+        std::any_of(start.begin(), start.end(), [&](const auto& jv) { return jv.first == name; });
     if (!known) {
       std::vector<std::string_view> start_names;
       for (const auto& jv : start) start_names.push_back(jv.first);
@@ -340,7 +359,8 @@ MbmRequest read_request_root(const YamlNode& root) {
   const std::vector<YamlNode> goal_items = goals.items("a sequence of goal constraints");
   if (goal_items.empty()) goals.fail_expected("a sequence of at least one goal constraint");
   out.goal = read_joint_goal(goal_items[0], out.start);
-  if (const std::optional<YamlNode> path = root.find("path_constraints"); path && !path->is_null()) {
+  if (const std::optional<YamlNode> path = root.find("path_constraints");
+      path && !path->is_null()) {
     path->expect_map("path constraints: a map");
     path->check_keys(kConstraintsKeys);
     for (const char* key : {"joint_constraints", "position_constraints", "orientation_constraints",
@@ -360,8 +380,8 @@ std::optional<int> problem_number(const std::string& file, std::string_view pref
   if (!file.starts_with(prefix) || !file.ends_with(".yaml")) return std::nullopt;
   const std::string_view digits(file.data() + prefix.size(),
                                 file.size() - prefix.size() - std::string_view(".yaml").size());
-  if (digits.empty() || !std::all_of(digits.begin(), digits.end(),
-                                     [](char c) { return c >= '0' && c <= '9'; }))
+  if (digits.empty() ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
     return std::nullopt;
   int n = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
@@ -410,8 +430,10 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& robot_dir,
     const std::string name = entry.path().filename().string();
     if (!name.ends_with(suffix) || name.size() == suffix.size())
       throw InputError(entry.path().string(), 0, 0, "",
-                       "found a folder not named <scene>" + suffix + ", expected only scene "
-                       "folders of the robot \"" + robot + "\" in " + problems.string());
+                       "found a folder not named <scene>" + suffix +
+                           ", expected only scene "
+                           "folders of the robot \"" +
+                           robot + "\" in " + problems.string());
     scene_dirs.emplace(name.substr(0, name.size() - suffix.size()), entry.path());
   }
   if (ec)
@@ -430,8 +452,7 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& robot_dir,
 
   std::vector<MbmProblemFiles> out;
   for (const auto& [scene, dir] : scene_dirs) {
-    if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene) == scenes.end())
-      continue;
+    if (!scenes.empty() && std::find(scenes.begin(), scenes.end(), scene) == scenes.end()) continue;
     std::map<int, std::string> scene_files, request_files;
     for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
       const std::string name = entry.path().filename().string();
@@ -447,18 +468,18 @@ std::vector<MbmProblemFiles> list_mbm_problems(const std::string& robot_dir,
       if (n < first || n > last) continue;
       const auto request = request_files.find(n);
       if (request == request_files.end())
-        throw InputError(file, 0, 0, "",
-                         "found a scene file without its request file, expected " +
-                             (dir / fs::path(file).filename().string().replace(0, 5, "request"))
-                                 .string());
+        throw InputError(
+            file, 0, 0, "",
+            "found a scene file without its request file, expected " +
+                (dir / fs::path(file).filename().string().replace(0, 5, "request")).string());
       out.push_back({scene, n, file, request->second});
     }
     for (const auto& [n, file] : request_files)
       if (n >= first && n <= last && !scene_files.contains(n))
-        throw InputError(file, 0, 0, "",
-                         "found a request file without its scene file, expected " +
-                             (dir / fs::path(file).filename().string().replace(0, 7, "scene"))
-                                 .string());
+        throw InputError(
+            file, 0, 0, "",
+            "found a request file without its scene file, expected " +
+                (dir / fs::path(file).filename().string().replace(0, 7, "scene")).string());
   }
   return out;
 }

@@ -32,8 +32,9 @@ void read_by_prefix(const std::string& path) {
   else if (name.starts_with("mbm_request_"))
     read_mbm_request(path);
   else
-    FAIL() << name << ": corpus files must start with robot_, scene_, scenario_, mbm_scene_ or "
-                      "mbm_request_";
+    FAIL() << name
+           << ": corpus files must start with robot_, scene_, scenario_, mbm_scene_ or "
+              "mbm_request_";
 }
 
 struct BadCase {

@@ -19,17 +19,17 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::string kDataDir = std::string(HUMP_SOURCE_DIR) + "/tests/io/data/";
-const std::vector<std::string> kScenes = {"bookshelf_small", "bookshelf_tall", "bookshelf_thin",
-                                          "box",             "cage",           "table_pick",
-                                          "table_under_pick"};
+const std::vector<std::string> kScenes = {
+    "bookshelf_small", "bookshelf_tall",  "bookshelf_thin", "box", "cage",
+    "table_pick",      "table_under_pick"};
 
 Eigen::Matrix3d rotation_xyzw(double x, double y, double z, double w) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
 
 // The MBM folder, or skip the test with the message that says where to get it.
-#define REQUIRE_MBM(dir)                                        \
-  const std::string dir = mbm_data_dir();                       \
+#define REQUIRE_MBM(dir)                  \
+  const std::string dir = mbm_data_dir(); \
   if (dir.empty()) GTEST_SKIP() << kMbmDataMissing;
 
 // --- templates (no data needed) ---
@@ -64,8 +64,8 @@ TEST(MbmScene, ReadsPrimitivesPosesAndAllowedPairs) {
   EXPECT_TRUE(ball.X_WO.linear().isApprox(Rz90, 1e-12));
 
   // Allowed pairs: the upper triangle's true entries, in entry_names order.
-  const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"panda_hand", "panda_link1"}, {"panda_link0", "panda_link1"}};
+  const std::vector<std::pair<std::string, std::string>> pairs = {{"panda_hand", "panda_link1"},
+                                                                  {"panda_link0", "panda_link1"}};
   EXPECT_EQ(s.allowed_pairs, pairs);
 }
 
@@ -171,10 +171,9 @@ TEST(MbmRealData, PandaBoxScene0001) {
   ASSERT_NE(cap, nullptr);
   ASSERT_TRUE(std::holds_alternative<Box>(cap->shape));
   EXPECT_TRUE(std::get<Box>(cap->shape).size.isApprox(Eigen::Vector3d(0.7, 0.7, 0.04)));
-  EXPECT_TRUE(cap->X_WO.linear().isApprox(
-      rotation_xyzw(-0.0283616206065852, 0.3818591884381666, 0.06842333535374601,
-                    0.9212477548743235),
-      1e-12));
+  EXPECT_TRUE(cap->X_WO.linear().isApprox(rotation_xyzw(-0.0283616206065852, 0.3818591884381666,
+                                                        0.06842333535374601, 0.9212477548743235),
+                                          1e-12));
   // 11 links in the matrix; the hand and the left finger may touch.
   EXPECT_FALSE(s.allowed_pairs.empty());
   const std::set<std::pair<std::string, std::string>> pairs(s.allowed_pairs.begin(),

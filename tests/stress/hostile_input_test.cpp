@@ -85,6 +85,8 @@ TEST_F(HostileInput, EveryCorpusFileExitsWith2WithALocatedMessageAndWritesNothin
   for (const auto& entry : fs::directory_iterator(kBadDir)) {
     const fs::path bad = entry.path();
     const std::string name = bad.filename().string();
+    // MotionBenchMaker files are no scenario's input: their reader has its own cases.
+    if (name.starts_with("mbm_")) continue;
     const fs::path scenario = name.starts_with("scenario_") ? bad : wrapper(bad);
     const CliRun r = plan(scenario);
     ++files;

@@ -31,10 +31,10 @@ using MbmJointValues = std::vector<std::pair<std::string, double>>;
 
 /// A motion plan request of an MBM problem.
 struct MbmRequest {
-  MbmJointValues start;  ///< start_state.joint_state (all joints given, fingers included)
-  MbmJointValues goal;   ///< goal_constraints[0].joint_constraints (joint_name, position)
-  std::string group_name;                       ///< the planning group; empty when absent
-  std::string planner_id;                       ///< the generator's planner; empty when absent
+  MbmJointValues start;    ///< start_state.joint_state (all joints given, fingers included)
+  MbmJointValues goal;     ///< goal_constraints[0].joint_constraints (joint_name, position)
+  std::string group_name;  ///< the planning group; empty when absent
+  std::string planner_id;  ///< the generator's planner; empty when absent
   std::optional<double> allowed_planning_time;  ///< s; the generator's, not a requirement
 };
 
