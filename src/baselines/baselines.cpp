@@ -48,7 +48,57 @@ std::optional<BaselinePlanner> baseline_planner_from_string(const std::string& n
   return std::nullopt;
 }
 
+namespace {
+
+// URDF chains: how far any robot point can be from each chain frame's origin, over the frame's
+// subtree (a child's origin lies ‖origin‖ from its parent's, plus a prismatic joint's travel),
+// the shapes bounded by spheres about their frames' origins.
+std::vector<double> chain_subtree_reach(const RobotModel& robot) {
+  const std::size_t n = robot.chain.size();
+  std::vector<double> reach(n, 0.0);
+  auto grow = [&](int frame, double r) {
+    if (frame >= 1) reach[static_cast<std::size_t>(frame - 1)] = std::max(reach[static_cast<std::size_t>(frame - 1)], r);
+  };
+  for (const LinkSphere& s : robot.shapes.spheres) grow(s.frame, s.center_F.norm() + s.radius);
+  for (const LinkGeometry& g : robot.shapes.geometry) {
+    double bound = 0.0;
+    switch (g.kind) {
+      case LinkGeometry::Kind::kBox: bound = 0.5 * g.size.norm(); break;
+      case LinkGeometry::Kind::kCylinder: bound = std::hypot(g.size.x(), 0.5 * g.size.y()); break;
+      case LinkGeometry::Kind::kSphere: bound = g.size.x(); break;
+      case LinkGeometry::Kind::kMesh:
+        for (const Eigen::Vector3d& v : g.mesh.vertices) bound = std::max(bound, v.norm());
+        break;
+    }
+    grow(g.frame, g.X_FG.translation().norm() + bound);
+  }
+  for (std::size_t i = n; i-- > 0;) {
+    const ChainFrame& f = robot.chain[i];
+    if (f.parent < 0) continue;
+    double step = f.origin.translation().norm() + reach[i];
+    if (f.type == JointType::kPrismatic)
+      step += std::max(std::abs(robot.q_min[f.variable]), std::abs(robot.q_max[f.variable]));
+    reach[static_cast<std::size_t>(f.parent)] = std::max(reach[static_cast<std::size_t>(f.parent)], step);
+  }
+  return reach;
+}
+
+}  // namespace
+
 double baseline_displacement_bound(const RobotModel& robot) {
+  if (robot.is_chain()) {
+    // A revolute joint's frame origin is on its axis, so a turn by Δθ moves every point of its
+    // subtree by at most reach·|Δθ|; a prismatic joint moves it by |Δq|.
+    const std::vector<double> reach = chain_subtree_reach(robot);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < robot.chain.size(); ++i) {
+      const ChainFrame& f = robot.chain[i];
+      if (f.variable < 0 || f.type == JointType::kFixed) continue;
+      const double r = f.type == JointType::kPrismatic ? 1.0 : reach[i];
+      sum += r * r;
+    }
+    return std::sqrt(sum);
+  }
   // A step Δθ moves a point p by at most Σ_k r_k |Δθ_k| ≤ ‖r‖·‖Δθ‖, r_k the farthest any robot
   // point can be from joint k's axis. Joint k turns frame k + 1, whose origin is on the axis;
   // everything it moves lies within the D-H link lengths √(a² + d²) of the rows after it, plus

@@ -219,12 +219,27 @@ Json model_json(const RobotModel& robot) {
   Json arm = Json::array();
   for (const DhRow& row : robot.arm) arm.push_back(dh_json(row));
   out["arm"] = arm;
-  out["hand"] = hand_json(robot.hand);
+  if (robot.hand_kind == HandKind::kBarrett) {
+    out["hand"] = hand_json(robot.hand);
+  } else {
+    Json g = Json::object();
+    g["type"] = "parallel_gripper";
+    g["width"] = robot.gripper.width;
+    g["depth"] = robot.gripper.depth;
+    out["hand"] = g;
+  }
   // The tree exactly as Kinematics evaluates it (arm rows, then four frames per finger).
   Json frames = Json::array();
   for (int f = 0; f < kin.frame_count(); ++f) {
     const KinematicFrame& fr = kin.frame(f);
-    Json j = dh_json(fr.row);
+    Json j = Json::object();
+    if (fr.chain) {  // a URDF joint: origin, then a turn about (or shift along) the axis
+      j["origin"] = pose_json(fr.origin);
+      j["axis"] = point_json(fr.axis);
+      j["prismatic"] = fr.prismatic;
+    } else {
+      j = dh_json(fr.row);
+    }
     j["parent"] = fr.parent;
     j["joint"] = fr.joint;
     j["coupling"] = fr.coupling;

@@ -21,7 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // errors up to 1 mm on capsule/cylinder pairs, 1e-9 keeps them below 1e-6 m (tests).
 constexpr double kGjkTolerance = 1e-9;
 
-enum class ShapeType { kSphere, kBox, kCapsule, kCylinder };
+enum class ShapeType { kSphere, kBox, kCapsule, kCylinder, kMesh };
 
 struct Part {
   std::string name;
@@ -72,8 +72,45 @@ Part make_part(std::string name, ShapeType type, double radius, const Eigen::Vec
       p.geometry = std::make_shared<fcl::Cylinderd>(radius, 2.0 * half.z());
       p.bound_radius = std::hypot(radius, half.z());
       break;
+    case ShapeType::kMesh: break;  // mesh_part()
   }
   return p;
+}
+
+// A triangle mesh as an FCL BVH; its bounding sphere is about its frame's origin.
+Part mesh_part(std::string name, const TriangleMesh& mesh) {
+  if (mesh.vertices.empty() || mesh.triangles.empty())
+    throw std::invalid_argument("TrueGeometry: mesh " + mesh.file + " of " + name + " is empty");
+  Part p;
+  p.name = std::move(name);
+  p.type = ShapeType::kMesh;
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const Eigen::Vector3i& t : mesh.triangles)
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                           static_cast<std::size_t>(t[2]));
+  bvh->beginModel();
+  bvh->addSubModel(mesh.vertices, triangles);
+  bvh->endModel();
+  p.geometry = bvh;
+  for (const Eigen::Vector3d& v : mesh.vertices) p.bound_radius = std::max(p.bound_radius, v.norm());
+  return p;
+}
+
+// A URDF link's true shape.
+Part link_part(const LinkGeometry& g) {
+  const std::string name = g.link;
+  switch (g.kind) {
+    case LinkGeometry::Kind::kBox: return make_part(name, ShapeType::kBox, 0.0, g.size / 2.0);
+    case LinkGeometry::Kind::kCylinder:
+      return make_part(name, ShapeType::kCylinder, g.size.x(),
+                       Eigen::Vector3d(g.size.x(), g.size.x(), g.size.y() / 2.0));
+    case LinkGeometry::Kind::kSphere:
+      return make_part(name, ShapeType::kSphere, g.size.x(), Eigen::Vector3d::Zero());
+    case LinkGeometry::Kind::kMesh: return mesh_part(name, g.mesh);
+  }
+  return mesh_part(name, g.mesh);
 }
 
 Part object_part(const Object& o) {
@@ -98,6 +135,7 @@ Part object_part(const Object& o) {
 double point_signed_distance(const Part& s, const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p = s.X_W.inverse(Eigen::Isometry) * p_W;
   switch (s.type) {
+    case ShapeType::kMesh: return p.norm() - s.bound_radius;  // a lower bound only
     case ShapeType::kSphere: return p.norm() - s.radius;
     case ShapeType::kBox: {
       const Eigen::Vector3d q = p.cwiseAbs() - s.half;
@@ -133,6 +171,7 @@ const char* shape_name(ShapeType t) {
     case ShapeType::kBox: return "box";
     case ShapeType::kCapsule: return "capsule";
     case ShapeType::kCylinder: return "cylinder";
+    case ShapeType::kMesh: return "mesh";
   }
   return "?";
 }
@@ -225,7 +264,10 @@ struct TrueGeometry::Impl {
   std::vector<GeometryPair> pairs;
   int held = -1;
   Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
-  int palm_part = 0;
+  int palm_part = -1;
+  // URDF links: for each robot part from link_part_begin on, its frame and pose in it.
+  int link_part_begin = 0;
+  std::vector<std::pair<int, Eigen::Isometry3d>> link_frames;
 
   explicit Impl(const RobotModel& model) : kin(model), data(kin.make_data()) {}
 
@@ -254,25 +296,28 @@ struct TrueGeometry::Impl {
   // clamped to what the bounding spheres allow (libccd's MPR depth can be far too deep).
   double overlap_depth(const Part& a, const Part& b, bool& exact) const {
     exact = true;
-    if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) return box_box_depth(a, b);
-    // A sphere: radius minus the signed distance of its centre.
-    if (a.type == ShapeType::kSphere)
-      return std::max(0.0, a.radius - point_signed_distance(b, a.X_W.translation()));
-    if (b.type == ShapeType::kSphere)
-      return std::max(0.0, b.radius - point_signed_distance(a, b.X_W.translation()));
-    // A capsule is its axis grown by its radius: radius minus the axis' signed distance.
-    const Part* cap = a.type == ShapeType::kCapsule ? &a : b.type == ShapeType::kCapsule ? &b : nullptr;
-    if (cap) {
-      const Part& other = cap == &a ? b : a;
-      const double d = fcl_distance(cap->core.get(), cap->X_W, other.geometry.get(), other.X_W);
-      if (d > 0.0) return std::max(0.0, cap->radius - d);
-      const Eigen::Vector3d axis = cap->X_W.linear().col(2) * cap->half.z();
-      const Eigen::Vector3d p0 = cap->X_W.translation() - axis, p1 = cap->X_W.translation() + axis;
-      if (other.type == ShapeType::kBox) return cap->radius + segment_box_depth(p0, p1, other);
-      if (other.type == ShapeType::kCapsule) {
-        // Two axes that meet: the capsules overlap by both radii (less any axis clearance).
-        const double dc = fcl_distance(a.core.get(), a.X_W, b.core.get(), b.X_W);
-        return a.radius + b.radius - std::max(dc, 0.0);
+    const bool mesh = a.type == ShapeType::kMesh || b.type == ShapeType::kMesh;
+    if (!mesh) {  // exact depths of primitives; a mesh's comes from FCL's contacts
+      if (a.type == ShapeType::kBox && b.type == ShapeType::kBox) return box_box_depth(a, b);
+      // A sphere: radius minus the signed distance of its centre.
+      if (a.type == ShapeType::kSphere)
+        return std::max(0.0, a.radius - point_signed_distance(b, a.X_W.translation()));
+      if (b.type == ShapeType::kSphere)
+        return std::max(0.0, b.radius - point_signed_distance(a, b.X_W.translation()));
+      // A capsule is its axis grown by its radius: radius minus the axis' signed distance.
+      const Part* cap = a.type == ShapeType::kCapsule ? &a : b.type == ShapeType::kCapsule ? &b : nullptr;
+      if (cap) {
+        const Part& other = cap == &a ? b : a;
+        const double d = fcl_distance(cap->core.get(), cap->X_W, other.geometry.get(), other.X_W);
+        if (d > 0.0) return std::max(0.0, cap->radius - d);
+        const Eigen::Vector3d axis = cap->X_W.linear().col(2) * cap->half.z();
+        const Eigen::Vector3d p0 = cap->X_W.translation() - axis, p1 = cap->X_W.translation() + axis;
+        if (other.type == ShapeType::kBox) return cap->radius + segment_box_depth(p0, p1, other);
+        if (other.type == ShapeType::kCapsule) {
+          // Two axes that meet: the capsules overlap by both radii (less any axis clearance).
+          const double dc = fcl_distance(a.core.get(), a.X_W, b.core.get(), b.X_W);
+          return a.radius + b.radius - std::max(dc, 0.0);
+        }
       }
     }
     exact = false;
@@ -302,12 +347,20 @@ TrueGeometry::TrueGeometry(const RobotModel& robot, const Scene& scene)
     m.capsules.push_back({c.point_a, c.point_b, c.start, c.end});
     m.hand.push_back(is_finger_point(c.point_a) || is_finger_point(c.point_b));
   }
-  if (!(shapes.palm.half_extents.minCoeff() > 0.0))
-    throw std::invalid_argument("TrueGeometry: the palm box has a size <= 0");
-  m.palm_part = static_cast<int>(m.robot.size());
-  m.robot.push_back(make_part("palm", ShapeType::kBox, 0.0, shapes.palm.half_extents));
-  m.hand.push_back(true);
-  m.palm_box_P.translation() = shapes.palm.center_P;
+  if (!robot.is_chain()) {
+    if (!(shapes.palm.half_extents.minCoeff() > 0.0))
+      throw std::invalid_argument("TrueGeometry: the palm box has a size <= 0");
+    m.palm_part = static_cast<int>(m.robot.size());
+    m.robot.push_back(make_part("palm", ShapeType::kBox, 0.0, shapes.palm.half_extents));
+    m.hand.push_back(true);
+    m.palm_box_P.translation() = shapes.palm.center_P;
+  }
+  m.link_part_begin = static_cast<int>(m.robot.size());
+  for (const LinkGeometry& g : shapes.geometry) {
+    m.robot.push_back(link_part(g));
+    m.hand.push_back(m.kin.is_hand_frame(g.frame));
+    m.link_frames.emplace_back(g.frame, g.X_FG);
+  }
   for (const BodyBox& b : shapes.body) {
     if (!(b.half_extents.minCoeff() > 0.0))
       throw std::invalid_argument("TrueGeometry: body box " + b.name + " has a size <= 0");
@@ -328,7 +381,16 @@ TrueGeometry::TrueGeometry(const RobotModel& robot, const Scene& scene)
   auto touches_palm = [&](int i) {
     return i < m.palm_part && (m.capsules[i].point_a == kPalm || m.capsules[i].point_b == kPalm);
   };
+  // URDF links: only the robot's self pairs (neither adjacent nor disabled by the SRDF).
+  auto self_pair = [&](int i, int j) {
+    for (const auto& [x, y] : shapes.self_pairs)
+      if ((m.robot[i].name == x && m.robot[j].name == y) ||
+          (m.robot[i].name == y && m.robot[j].name == x))
+        return true;
+    return false;
+  };
   auto neighbours = [&](int i, int j) {
+    if (i >= m.link_part_begin || j >= m.link_part_begin) return !self_pair(i, j);
     if (m.hand[i] && m.hand[j]) return true;
     if (m.hand[i] || m.hand[j]) return touches_palm(m.hand[i] ? j : i);
     const CapsuleSpec &a = m.capsules[i], &b = m.capsules[j];
@@ -431,7 +493,13 @@ void TrueGeometry::set_posture(const Eigen::VectorXd& q) {
                                     : Eigen::Matrix3d::Identity();
     p.X_W.translation() = 0.5 * (p0 + p1);
   }
-  m.robot[m.palm_part].X_W.matrix() = (m.data.X_WF[m.kin.palm_frame()] * m.palm_box_P).matrix();
+  if (m.palm_part >= 0)
+    m.robot[m.palm_part].X_W.matrix() = (m.data.X_WF[m.kin.palm_frame()] * m.palm_box_P).matrix();
+  for (std::size_t k = 0; k < m.link_frames.size(); ++k) {
+    const auto& [frame, X_FG] = m.link_frames[k];
+    m.robot[static_cast<std::size_t>(m.link_part_begin) + k].X_W.matrix() =
+        (m.data.X_WF[static_cast<std::size_t>(frame)] * X_FG).matrix();
+  }
   if (m.held >= 0) m.update_object(m.held);
 }
 
