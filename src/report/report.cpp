@@ -104,8 +104,8 @@ void avoidance_table(std::ostringstream& h, const AvoidanceAnalysis& a) {
   };
   row("back-and-forth movement used (bounce posture)", a.bounce_used ? "yes" : "no");
   row("peak transport component |dx/dt| (m/s)", fixed(a.peak_transport_rate, 4));
-  row("peak lift/descend component |dl/dt| (m/s)", fixed(a.peak_lift_rate, 4));
-  row("largest distance from the start–goal line l (m)", fixed(a.max_lift, 3));
+  row("peak lift/descend component |dl/dt| over the transport (m/s)", fixed(a.peak_lift_rate, 4));
+  row("largest distance from the start–goal line l over the transport (m)", fixed(a.max_lift, 3));
   row("NMU of the tangential speed (eq. 41)", std::to_string(a.tangential_nmu));
   row("NMU of the hand speed", std::to_string(a.measures.nmu));
   row("median |torsion| over the middle 80 % of the transport (1/m)",

@@ -88,14 +88,23 @@ AvoidanceData avoidance_data(const RobotModel& robot, const Plan& plan, int move
   a.place = place.name;
   a.measures = measure(path);
   a.peak_transport_rate = d.components.transport_rate.cwiseAbs().maxCoeff();
-  a.peak_lift_rate = d.components.lift_rate.cwiseAbs().maxCoeff();
-  a.max_lift = d.components.lift.maxCoeff();
   a.tangential_nmu = count_movement_units(d.components.tangential_speed);
   for (const PhaseResult& ph : place.phases)
     if (ph.name == "transport") {
       a.transport_start = ph.start_time;
       a.transport_end = ph.start_time + ph.trajectory.duration();
       a.bounce_used = ph.bounce_used;
+    }
+  // The lift/descend measures characterise the avoidance, so they are taken over the place's
+  // transport only (its samples, ends included): not over the pick's retreat, which lifts the
+  // object off its support, nor over the place's approach, which lowers it onto the target —
+  // their rates are set by their own distances and durations, not by the obstacle. The line
+  // they are measured from is still the stretch's start→end line (eq. 40).
+  for (const PhaseSpan& sp : d.samples.spans)
+    if (sp.movement == place.name && sp.phase == "transport") {
+      const Eigen::Index n = sp.last - sp.first + 1;
+      a.peak_lift_rate = d.components.lift_rate.segment(sp.first, n).cwiseAbs().maxCoeff();
+      a.max_lift = d.components.lift.segment(sp.first, n).maxCoeff();
     }
   // Median |torsion| over the middle 80 % of the place's transport.
   const double w0 = a.transport_start + 0.1 * (a.transport_end - a.transport_start);

@@ -232,7 +232,8 @@ std::string experiments_index_html(const std::vector<ExperimentSummary>& rows, b
   }
   if (obstacles) {
     h << "<h2>Naturalistic obstacle avoidance (Table 11, Figures 24–31)</h2>\n<p>Analysed "
-         "over the pick's retreat and the place's transport and approach.</p>\n<table><tr>"
+         "over the pick's retreat and the place's transport and approach; peak |dl/dt| and max l "
+         "over the place's transport.</p>\n<table><tr>"
          "<th class=\"l\">configuration</th><th class=\"l\">avoidance</th><th class=\"l\">"
          "outcome</th><th>bounce</th><th>peak |dl/dt| (mm/s)</th><th>max l (mm)</th>"
          "<th>NMU tangential</th><th>NMU speed</th><th>median |torsion| (1/m)</th>"

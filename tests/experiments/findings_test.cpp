@@ -269,21 +269,19 @@ class ObstaclePosition : public ::testing::TestWithParam<std::string> {};
 
 // With avoidance on, the tall obstacle needs a larger lift/descend component than the small
 // one at the same position (paper: "the magnitude of the lift/descend component, which was
-// often correlated with the height of the obstacle"): peak |dl/dt| over the analysed stretch,
-// larger by at least 5 % — a difference one can see in the figures; below that it is the
-// noise of two separate solves, not an effect of the obstacle's height.
+// often correlated with the height of the obstacle"): peak |dl/dt| over the place's transport
+// (AvoidanceAnalysis: not the pick's retreat nor the place's approach, which lift the object
+// off its support and lower it onto the target whatever the obstacle), larger by at least
+// 5 % — a difference one can see in the figures; below that it is the noise of two separate
+// solves, not an effect of the obstacle's height.
 TEST_P(ObstaclePosition, TallObstacleGivesALargerLiftComponent) {
   if (GetParam() == "T1O1" || GetParam() == "T2O3")
     KNOWN_DISAGREEMENT("at O1 and O3 the tall obstacle's lift is no larger than the small "
-                       "one's (peak |dl/dt| 61.4 vs 61.4 and 59.9 vs 60.1 mm/s, both the "
-                       "lowering's descent): the least-cost bounce posture carries the bottle "
-                       "round the tall one at the height it passes over the small one "
-                       "(docs/experiments.md)");
-  if (GetParam() == "T1O2")
-    KNOWN_DISAGREEMENT("at O2 the small obstacle's peak |dl/dt| (83.0 mm/s) is now the place "
-                       "approach's lowering, which the smooth stop makes 32/27 faster than (26) "
-                       "at its peak, and exceeds the tall one's lift (79.1 mm/s); the measure "
-                       "mixes the approach's descent with the avoidance (docs/experiments.md)");
+                       "one's (peak |dl/dt| 67.1 vs 67.1 and 69.3 vs 69.3 mm/s, both the "
+                       "transport's descent as it hands over to the approach; both lift at "
+                       "about 60 mm/s): the least-cost bounce posture "
+                       "carries the bottle round the tall one at the height it passes over the "
+                       "small one (docs/experiments.md)");
   double peak[2] = {0.0, 0.0};
   for (int tall = 0; tall < 2; ++tall) {
     const std::string label = GetParam() + (tall ? "TY" : "SY");

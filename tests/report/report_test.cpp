@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "hump/io/scenario_file.hpp"
+#include "hump/metrics/measures.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/report/hand_samples.hpp"
 
@@ -178,6 +179,37 @@ TEST(Report, AvoidanceAnalysisCoversTheRetreatTransportAndApproach) {
   EXPECT_TRUE(std::isfinite(a.median_abs_torsion));
   EXPECT_THROW(analyse_avoidance(problem.robot, plan, 1), std::invalid_argument);  // place → move
   EXPECT_TRUE(avoidance_segment(plan, 2).empty());
+}
+
+// The lift/descend measures characterise the avoidance: they are the place's transport's, not
+// the pick's retreat's lifting nor the place's approach's lowering. In this plan both of those
+// are faster than the transport's lift/descend component, so a peak over the whole stretch
+// would be one of theirs.
+TEST(Report, LiftMeasuresAreTheTransportsNotTheRetreatsOrTheApproachs) {
+  const auto& [problem, plan] = pick_place_move();
+  ASSERT_TRUE(plan.ok());
+  // Independently: |dl/dt| and l over each phase's samples of the stretch (eq. 40, from the
+  // stretch's start→end line).
+  const HandSamples s = sample_hand(problem.robot, plan, avoidance_segment(plan, 0));
+  const PathComponents c = transport_lift_components(s.path());
+  double rate[3] = {0.0, 0.0, 0.0}, lift[3] = {0.0, 0.0, 0.0};  // retreat, transport, approach
+  for (const PhaseSpan& sp : s.spans) {
+    const int k = sp.phase == "retreat" ? 0 : sp.phase == "transport" ? 1 : 2;
+    const Eigen::Index n = sp.last - sp.first + 1;
+    rate[k] = c.lift_rate.segment(sp.first, n).cwiseAbs().maxCoeff();
+    lift[k] = c.lift.segment(sp.first, n).maxCoeff();
+  }
+  ASSERT_GT(rate[1], 0.0);
+  ASSERT_GT(rate[2], 1.05 * rate[1]) << "the test needs an approach that lowers faster than the "
+                                        "transport lifts: approach "
+                                     << rate[2] << ", transport " << rate[1] << " m/s";
+  ASSERT_GT(rate[0], 1.05 * rate[1]) << "retreat " << rate[0] << ", transport " << rate[1];
+  const AvoidanceAnalysis a = analyse_avoidance(problem.robot, plan, 0);
+  EXPECT_DOUBLE_EQ(a.peak_lift_rate, rate[1]) << "retreat " << rate[0] << ", approach " << rate[2];
+  EXPECT_DOUBLE_EQ(a.max_lift, lift[1]);
+  // The other measures stay those of the whole stretch.
+  EXPECT_DOUBLE_EQ(a.peak_transport_rate, c.transport_rate.cwiseAbs().maxCoeff());
+  EXPECT_EQ(a.tangential_nmu, count_movement_units(c.tangential_speed));
 }
 
 TEST(Report, FolderIsWrittenWholeAndReplacesOnlyReports) {

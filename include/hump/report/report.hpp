@@ -49,14 +49,18 @@ struct ReportFigure {
 };
 
 /// The obstacle study's analysis of one pick → place pair: the pick's retreat and the place's
-/// transport and approach (paper, "Naturalistic obstacles-avoidance"; eqs. 39–41).
+/// transport and approach (paper, "Naturalistic obstacles-avoidance"; eqs. 39–41). The
+/// components are those of that whole stretch, from its start→end line; the lift/descend
+/// measures, which characterise the avoidance, are taken over the place's transport only.
 struct AvoidanceAnalysis {
   std::string pick, place;  ///< movement names
   Measures measures;        ///< of the whole stretch (NJS with L = path and L = chord, …)
   double peak_transport_rate = 0.0;  ///< max |ẋ| (m/s), along the start→goal line
-  double peak_lift_rate = 0.0;       ///< max |l̇| (m/s), the lift/descend component
-  double max_lift = 0.0;             ///< max l (m): farthest from the start→goal line
-  int tangential_nmu = 0;            ///< NMU (10 % rule) of the tangential speed (eq. 41)
+  /// max |l̇| (m/s), the lift/descend component, over the place's transport (not the pick's
+  /// retreat nor the place's approach, whose lifting and lowering do not avoid anything)
+  double peak_lift_rate = 0.0;
+  double max_lift = 0.0;   ///< max l (m) over the place's transport: farthest from the line
+  int tangential_nmu = 0;  ///< NMU (10 % rule) of the tangential speed (eq. 41)
   /// Median |torsion| (1/m) over the middle 80 % (by time) of the place's transport; samples
   /// where the torsion is undefined (straight motion) are left out, and 0 when all are.
   double median_abs_torsion = 0.0;
