@@ -75,9 +75,10 @@ void build_chain(const RobotModel& model, std::vector<KinematicFrame>& frames,
   key_frames = {joint_frames[0], joint_frames[static_cast<std::size_t>((n - 1) / 2)],
                 joint_frames[static_cast<std::size_t>(n - 2)], palm};
   for (int k = 0; k < 12; ++k) key_frames.push_back(palm);
-  // The hand: the hand frame's parent link and everything below it.
+  // The hand: what the last joint carries (its link, the gripper and the hand frame); the
+  // gripper need not hang below the group's tip link (the UR5's hangs off its wrist).
   hand_frames.assign(frames.size(), false);
-  const int tip = frames[static_cast<std::size_t>(palm)].parent;
+  const int tip = joint_frames.back();
   for (std::size_t f = 0; f < frames.size(); ++f)
     for (int a = static_cast<int>(f); a > 0; a = frames[static_cast<std::size_t>(a)].parent)
       if (a == tip) hand_frames[f] = true;
