@@ -1,5 +1,5 @@
 # Sources of the bench module: hump side by side with the OMPL baselines (docs/bench.md).
-target_sources(hump PRIVATE bench.cpp bench_write.cpp machine.cpp)
+target_sources(hump PRIVATE bench.cpp bench_write.cpp machine.cpp mbm.cpp)
 # The machine record's version and build type, on machine.cpp only (the rest of the library
 # keeps its flags, and its objects). The source property is set in hump's directory (src/).
 set_source_files_properties(machine.cpp TARGET_DIRECTORY hump PROPERTIES COMPILE_DEFINITIONS

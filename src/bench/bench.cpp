@@ -112,6 +112,7 @@ RunMeasures baseline_measures(const Kinematics& kin, const SampledTrajectory& s)
   out.nmu = m.nmu;
   out.hand_path = m.path_length;
   out.duration = m.duration;
+  out.sparc = m.sparc;
   return out;
 }
 
@@ -234,7 +235,7 @@ std::vector<BenchRun> hump_runs(const Problem& problem, const Plan& plan,
       // The whole movement, retreat included: the span a baseline's trajectory covers.
       const Measures& a = m.measures_all_phases;
       run.measures = RunMeasures{a.njs, a.nmu, hump_joint_path(m, problem.robot.arm_dof()),
-                                 a.path_length, a.duration};
+                                 a.path_length, a.duration, a.sparc};
       if (report) {
         run.check = hump_check(*report, i);
       } else {

@@ -15,3 +15,4 @@ hump_add_test(NAME plan_dense_bounce_test LABEL unit
 target_include_directories(plan_dense_bounce_test PRIVATE ${PROJECT_SOURCE_DIR}/bench)
 hump_add_test(NAME plan_bounce_agreement_test LABEL property SOURCES bounce_agreement_test.cpp)
 hump_add_test(NAME plan_chain_planner_test LABEL unit SOURCES chain_planner_test.cpp)
+hump_add_test(NAME plan_aros_golden_test LABEL unit SOURCES aros_golden_test.cpp)

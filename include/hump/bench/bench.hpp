@@ -65,6 +65,7 @@ struct RunMeasures {
   double joint_path = 0.0;  ///< rad, Σ‖Δq‖ of the arm joints over the 1 ms samples
   double hand_path = 0.0;   ///< m, palm path length
   double duration = 0.0;    ///< s
+  double sparc = std::numeric_limits<double>::quiet_NaN();  ///< of the palm speed (dimensionless)
 };
 
 /// The true-geometry verdict of a run: `verify_plan` for hump (this movement's part of the

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "hump/robot/robot_model.hpp"
 #include "hump/scene/scene.hpp"
 
 namespace hump {
@@ -76,5 +77,14 @@ std::string mbm_data_dir();
 /// What to print when mbm_data_dir() is empty: where the data comes from and how to point
 /// hump at it.
 extern const char* const kMbmDataMissing;
+
+/// The planner's spheres of a MotionBenchMaker robot: its spherized URDF's, or a cover of its
+/// collision meshes.
+enum class MbmSpheres { kSpherized, kCover };
+
+/// The robot of a MotionBenchMaker folder `robot_dir` named R: R.urdf (links, joints, collision
+/// meshes for verify), R.srdf (the first group with a chain, named states, disabled pairs) and,
+/// for kSpherized, R_spherized.urdf (the spheres). Throws InputError naming a missing file.
+RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres = MbmSpheres::kSpherized);
 
 }  // namespace hump
