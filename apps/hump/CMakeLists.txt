@@ -12,6 +12,8 @@ target_sources(hump_cli PRIVATE cmd_view.cpp)
 target_sources(hump_cli PRIVATE cmd_experiments.cpp)
 # `hump bench`: hump side by side with the OMPL baselines (docs/bench.md).
 target_sources(hump_cli PRIVATE cmd_bench.cpp)
+# `hump mbm`: the MotionBenchMaker problems of a URDF robot (docs/mbm.md).
+target_sources(hump_cli PRIVATE cmd_mbm.cpp)
 
 # `cmake --install build --prefix PREFIX`: PREFIX/bin/hump and its data in PREFIX/share/hump
 # (robots/, examples/, viewer/dist when built), where hump looks for it next to its executable

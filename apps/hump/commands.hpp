@@ -24,5 +24,6 @@ Command add_verify_command(CLI::App& root);
 Command add_random_command(CLI::App& root);
 Command add_view_command(CLI::App& root);
 Command add_bench_command(CLI::App& root);
+Command add_mbm_command(CLI::App& root);
 
 }  // namespace hump::cli

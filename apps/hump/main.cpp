@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
       hump::cli::add_random_command(app),
       hump::cli::add_view_command(app),
       hump::cli::add_bench_command(app),
+      hump::cli::add_mbm_command(app),
   };
   try {
     app.parse(argc, argv);

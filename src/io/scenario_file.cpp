@@ -8,7 +8,9 @@
 #include <numbers>
 #include <optional>
 
+#include "hump/io/mbm_problem.hpp"
 #include "hump/io/robot_file.hpp"
+#include "hump/io/urdf_robot.hpp"
 #include "hump/io/scene_file.hpp"
 #include "hump/io/yaml_geometry.hpp"
 #include "hump/io/yaml_reader.hpp"
@@ -118,11 +120,10 @@ std::string resolve_path(const std::string& base_dir, const std::string& file) {
   return path.lexically_normal().string();
 }
 
-// The file a `file:` field names; fails at that field when there is no such regular file, so
+// The file a path field names; fails at that field when there is no such regular file, so
 // that the message points into the scenario rather than at a path the user never wrote.
-std::string existing_file(const YamlNode& map, const std::string& base_dir,
+std::string existing_path(const YamlNode& node, const std::string& base_dir,
                           const std::string& kind) {
-  const YamlNode node = map.get("file", "the path of a " + kind);
   const std::string name = node.string("the path of a " + kind);
   const std::string path = resolve_path(base_dir, name);
   std::error_code ec;
@@ -134,8 +135,56 @@ std::string existing_file(const YamlNode& map, const std::string& base_dir,
   return path;
 }
 
+std::string existing_file(const YamlNode& map, const std::string& base_dir,
+                          const std::string& kind) {
+  return existing_path(map.get("file", "the path of a " + kind), base_dir, kind);
+}
+
+// A URDF robot: {urdf: PATH, srdf: PATH, spheres: cover | PATH of a spherized URDF, group: NAME},
+// or a MotionBenchMaker robot by name: {mbm: panda} (docs/robot-urdf.md).
+RobotModel read_urdf_section(const YamlNode& node, const std::string& base_dir) {
+  if (const std::optional<YamlNode> mbm = node.find("mbm")) {
+    node.check_keys({"mbm", "spheres"});
+    const std::string name = mbm->string("a MotionBenchMaker robot: panda or ur5");
+    if (name != "panda" && name != "ur5")
+      mbm->fail("found \"" + name + "\", expected a MotionBenchMaker robot: panda or ur5");
+    const std::string dir = mbm_data_dir();
+    if (dir.empty()) mbm->fail(std::string("found no MotionBenchMaker data: ") + kMbmDataMissing);
+    MbmSpheres spheres = MbmSpheres::kSpherized;
+    if (const std::optional<YamlNode> s = node.find("spheres")) {
+      const std::string v = s->string("spherized or cover");
+      if (v == "cover")
+        spheres = MbmSpheres::kCover;
+      else if (v != "spherized")
+        s->fail("found \"" + v + "\", expected spherized or cover");
+    }
+    return read_mbm_robot(dir + "/" + name, spheres);
+  }
+  node.check_keys({"urdf", "srdf", "spheres", "group"});
+  UrdfRobotOptions o;
+  o.urdf = existing_path(node.get("urdf", "the URDF file"), base_dir, "URDF file");
+  if (node.has("srdf")) o.srdf = existing_path(node.get("srdf", "the SRDF file"), base_dir, "SRDF file");
+  if (const std::optional<YamlNode> g = node.find("group")) o.group = g->string("an SRDF group");
+  std::string spherized;
+  if (const std::optional<YamlNode> s = node.find("spheres")) {
+    if (s->is_scalar() && s->text() == "cover")
+      o.spheres = SphereSource::kCover;
+    else
+      spherized = existing_path(*s, base_dir, "spherized URDF");
+  }
+  if (spherized.empty()) return read_urdf_robot(o);
+  o.spheres = SphereSource::kUrdfSpheres;
+  RobotModel robot = read_urdf_robot(o);
+  UrdfRobotOptions so = o;
+  so.urdf = spherized;
+  robot.shapes.spheres = read_urdf_robot(so).shapes.spheres;
+  return robot;
+}
+
 RobotModel read_robot_section(const YamlNode& node, const std::string& base_dir) {
-  node.expect_map("a robot: {file: PATH, arm: NAME} or an inline robot map (docs/robot-file.md)");
+  node.expect_map("a robot: {file: PATH, arm: NAME}, {urdf: PATH, srdf: PATH}, {mbm: panda} or an "
+                  "inline robot map (docs/robot-file.md, docs/robot-urdf.md)");
+  if (node.has("urdf") || node.has("mbm")) return read_urdf_section(node, base_dir);
   // An inline robot is a robot file's map; it has no `file` field.
   if (!node.has("file")) return read_robot(node, "");
   node.check_keys({"file", "arm"});
@@ -217,7 +266,10 @@ std::vector<std::pair<std::string, GraspSpec>> read_grasps(const YamlNode& node,
                   "\", a support (support: true), expected grasps of objects that can be picked");
   }
   node.check_keys(graspable);
-  const NumberSpec width_spec{Quantity::kLength, 0.0, robot.hand.max_aperture, true};
+  const NumberSpec width_spec{Quantity::kLength, 0.0,
+                              robot.hand_kind == HandKind::kBarrett ? robot.hand.max_aperture
+                                                                    : robot.gripper.width,
+                              true};
   std::vector<std::pair<std::string, GraspSpec>> grasps;
   for (const auto& [name, value] : node.entries()) {
     if (name == "units") continue;
@@ -352,6 +404,8 @@ Eigen::VectorXd read_posture(const YamlNode& node, const RobotModel& robot) {
   const std::string names =
       "(" + std::to_string(robot.arm_dof()) + " arm joints, then spread, f1, f2, f3)";
   if (node.is_scalar() && node.text() == "home") return robot.home;
+  if (node.is_scalar())
+    if (const Eigen::VectorXd* named = robot.find_posture(node.text())) return *named;
   if (!node.is_sequence())
     node.fail_expected("home or " + std::to_string(robot.dof()) + " angles " + names);
   return read_joint_angles(node, robot, 0, robot.dof(), names);

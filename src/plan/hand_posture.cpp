@@ -76,6 +76,26 @@ GripRange barrett_grip_range(const RobotModel& robot, const PlannerSettings& set
   return r;
 }
 
+namespace {
+
+// A parallel gripper with fixed fingers: nothing moves; the object must fit between the
+// fingers with kGraspGap each side, and its centre sits `depth` along z_H from the hand frame.
+PowerGrasp gripper_grasp(const RobotModel& robot, double object_width) {
+  const double width = robot.gripper.width;
+  if (object_width + 2.0 * kGraspGap > width)
+    throw std::domain_error("plan_power_grasp: object width " + mm(object_width) + " plus " +
+                            mm(2.0 * kGraspGap) + " is wider than the gripper's fingers are apart (" +
+                            mm(width) + ")");
+  PowerGrasp g;
+  g.object_width = object_width;
+  g.grip_width = width;
+  g.palm_distance = robot.gripper.depth;
+  g.grasp = g.preshape = g.release = Eigen::VectorXd(0);
+  return g;
+}
+
+}  // namespace
+
 PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
                             const PlannerSettings& settings) {
   if (!std::isfinite(object_width) || !(object_width > 0.0))
@@ -88,6 +108,7 @@ PowerGrasp plan_power_grasp(const RobotModel& robot, double object_width,
   if (!(settings.preshape_extra >= 0.0))
     throw std::invalid_argument("plan_power_grasp: preshape_extra " +
                                 std::to_string(settings.preshape_extra) + " rad must be ≥ 0");
+  if (robot.hand_kind == HandKind::kParallelGripper) return gripper_grasp(robot, object_width);
   const auto [lo, hi] = flexion_range(robot, settings);
   const GripRange range = barrett_grip_range(robot, settings);
   if (object_width > range.widest || object_width < range.narrowest)
