@@ -11,3 +11,9 @@ target_link_libraries(io_scenario_test PRIVATE nlohmann_json::nlohmann_json)
 # Trajectories at a controller's rate (sampling, the JointTrajectory file read back).
 hump_add_test(NAME io_trajectory_test LABEL unit SOURCES test_trajectory_export.cpp)
 target_link_libraries(io_trajectory_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+# URDF + SRDF robots: the small test robot, the MotionBenchMaker Panda and UR5 when present
+# ($HUMP_MBM_DIR or ../shared/benchmarks/mbm), the bad-file corpus tests/data/bad/urdf/.
+hump_add_test(NAME io_urdf_robot_test LABEL unit SOURCES urdf_robot_test.cpp)
+target_link_libraries(io_urdf_robot_test PRIVATE PkgConfig::TINYXML2)
+# Sphere covers are conservative (random shapes, every collision mesh sampled).
+hump_add_test(NAME io_urdf_cover_test LABEL property SOURCES urdf_cover_test.cpp)
