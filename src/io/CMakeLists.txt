@@ -11,10 +11,8 @@ target_sources(hump PRIVATE scenario_file.cpp result_json.cpp result_csv.cpp)
 target_sources(hump PRIVATE trajectory_export.cpp)
 # Reading a result document back into a Plan (hump verify).
 target_sources(hump PRIVATE result_reader.cpp)
-<<<<<<< HEAD
 # MotionBenchMaker problems (MoveIt scene and request messages as YAML) and their folders.
 target_sources(hump PRIVATE mbm_problem.cpp)
-=======
 # URDF + SRDF robots (urdfdom for the URDF, tinyxml2 for line numbers and the SRDF) and their
 # collision meshes (assimp). GLOBAL: hump is a static library, its users link these too.
 find_package(PkgConfig REQUIRED)
@@ -23,4 +21,3 @@ pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET GLOBAL tinyxml2)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET GLOBAL assimp)
 target_sources(hump PRIVATE urdf_robot.cpp mesh_file.cpp mbm_robot.cpp)
 target_link_libraries(hump PRIVATE PkgConfig::URDFDOM PkgConfig::TINYXML2 PkgConfig::ASSIMP)
->>>>>>> 5d71ed0
