@@ -129,6 +129,7 @@ BenchRun baseline_run(const Problem& problem, const Kinematics& kin, int movemen
   o.seed = run.seed;
   o.time_limit = options.time_limit;
   o.start = start;
+  if (options.validity_margin) o.validity_margin = *options.validity_margin;
   BaselineResult r;
   const auto t0 = std::chrono::steady_clock::now();
   try {
@@ -186,13 +187,17 @@ struct VerifyCache {
   std::optional<VerifyReport> report;
   std::string error;
 
+  double exact_below = std::numeric_limits<double>::infinity();
+
   void update(const Problem& problem, const Plan& p) {
     if (plan && same_motion(*plan, p)) return;
     plan = p;
     report.reset();
     error.clear();
     try {
-      report = verify_plan(problem, p);
+      VerifyOptions o;
+      o.exact_below = exact_below;
+      report = verify_plan(problem, p, o);
     } catch (const std::exception& e) {
       error = e.what();  // a plan that does not fit its problem: a bug, shown per run
     }
@@ -402,6 +407,7 @@ BenchResult run_bench(const Problem& problem, const BenchOptions& options,
     Problem variant = problem;
     apply_solver_choice(variant.settings, *choice);
     VerifyCache verified;
+    verified.exact_below = options.verify_exact_below;
     for (int t = 0; t < options.trials; ++t) {
       Plan plan = plan_task(variant);
       std::vector<BenchRun> trial_runs =

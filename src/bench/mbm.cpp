@@ -64,8 +64,10 @@ std::string fixed(double v, int digits) {
 const char* to_string(MbmGoal goal) { return goal == MbmGoal::kJoints ? "joints" : "pose"; }
 
 Problem make_mbm_problem(RobotModel robot, const MbmScene& scene, const MbmRequest& request,
-                         MbmGoal goal, const std::string& request_file) {
+                         MbmGoal goal, const std::string& request_file, double clearance) {
   Problem p;
+  p.settings.obstacle_clearance = p.settings.body_clearance = clearance;
+  p.settings.target_clearance = p.settings.self_clearance = clearance;
   std::erase_if(robot.shapes.self_pairs, [&](const std::pair<std::string, std::string>& pair) {
     return std::any_of(scene.allowed_pairs.begin(), scene.allowed_pairs.end(), [&](const auto& a) {
       return (a.first == pair.first && a.second == pair.second) ||
@@ -106,10 +108,12 @@ MbmResult run_mbm(const RobotModel& robot, const std::vector<MbmProblemFiles>& p
   bench.planners = options.planners;
   bench.time_limit = options.time_limit;
   bench.seed = options.seed;
+  bench.validity_margin = options.validity_margin;
+  bench.verify_exact_below = 0.01;  // the verdict only: meshes are slow to measure exactly
   for (const MbmProblemFiles& files : problems) {
     const Problem problem = make_mbm_problem(robot, read_mbm_scene(files.scene_file),
                                              read_mbm_request(files.request_file), options.goal,
-                                             files.request_file);
+                                             files.request_file, options.clearance);
     if (const auto error = find_bench_option_error(problem, bench))
       throw std::invalid_argument("hump mbm: " + error->option + ": " + error->message);
     const BenchResult b = run_bench(problem, bench);

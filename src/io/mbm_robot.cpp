@@ -25,11 +25,12 @@ RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres) {
   UrdfRobotOptions o;
   o.urdf = need(name + ".urdf");
   o.srdf = need(name + ".srdf");
-  o.spheres = spheres == MbmSpheres::kCover ? SphereSource::kCover : SphereSource::kUrdfSpheres;
+  o.spheres = spheres == MbmSpheres::kCover ? SphereSource::kCover : SphereSource::kNone;
   RobotModel robot = read_urdf_robot(o);
   if (spheres == MbmSpheres::kCover) return robot;
   // The spherized URDF has the same links and joints, its collisions are spheres.
   UrdfRobotOptions s = o;
+  s.spheres = SphereSource::kUrdfSpheres;
   s.urdf = need(name + "_spherized.urdf");
   const RobotModel spherized = read_urdf_robot(s);
   if (spherized.chain.size() != robot.chain.size())

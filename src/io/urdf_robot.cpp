@@ -608,6 +608,7 @@ class Reader {
   }
 
   void make_spheres(RobotModel& m) {
+    if (o_.spheres == SphereSource::kNone) return;
     std::map<std::string, std::vector<const LinkGeometry*>> by_link;
     std::vector<std::string> order;
     for (const LinkGeometry& g : m.shapes.geometry) {

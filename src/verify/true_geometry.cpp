@@ -34,7 +34,8 @@ struct Part {
   double radius = 0.0;                              // capsule, sphere, cylinder (m)
   Eigen::Vector3d half = Eigen::Vector3d::Zero();   // box half extents; cylinder (r, r, h/2)
   fcl::Transform3d X_W = fcl::Transform3d::Identity();
-  double bound_radius = 0.0;  // bounding sphere about X_W's origin (m)
+  double bound_radius = 0.0;  // bounding sphere about X_W · bound_center (m)
+  Eigen::Vector3d bound_center = Eigen::Vector3d::Zero();  // in the part's frame; a mesh's AABB centre
 };
 
 // Robot capsule: the segment a + start·(b − a) … a + end·(b − a) between two key points.
@@ -94,7 +95,15 @@ Part mesh_part(std::string name, const TriangleMesh& mesh) {
   bvh->addSubModel(mesh.vertices, triangles);
   bvh->endModel();
   p.geometry = bvh;
-  for (const Eigen::Vector3d& v : mesh.vertices) p.bound_radius = std::max(p.bound_radius, v.norm());
+  // Bounding sphere about the box centre: a mesh is rarely centred on its link's origin.
+  Eigen::Vector3d lo = mesh.vertices.front(), hi = lo;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  p.bound_center = 0.5 * (lo + hi);
+  for (const Eigen::Vector3d& v : mesh.vertices)
+    p.bound_radius = std::max(p.bound_radius, (v - p.bound_center).norm());
   return p;
 }
 
@@ -135,7 +144,7 @@ Part object_part(const Object& o) {
 double point_signed_distance(const Part& s, const Eigen::Vector3d& p_W) {
   const Eigen::Vector3d p = s.X_W.inverse(Eigen::Isometry) * p_W;
   switch (s.type) {
-    case ShapeType::kMesh: return p.norm() - s.bound_radius;  // a lower bound only
+    case ShapeType::kMesh: return (p - s.bound_center).norm() - s.bound_radius;  // a lower bound only
     case ShapeType::kSphere: return p.norm() - s.radius;
     case ShapeType::kBox: {
       const Eigen::Vector3d q = p.cwiseAbs() - s.half;
@@ -158,7 +167,7 @@ double point_signed_distance(const Part& s, const Eigen::Vector3d& p_W) {
 // inside a ball of radius R about c is at least sd(c) − R from a convex shape, overlaps
 // included (the ball leaves the shape after a translation of R − sd(c)).
 double lower_bound(const Part& a, const Part& b) {
-  const Eigen::Vector3d ca = a.X_W.translation(), cb = b.X_W.translation();
+  const Eigen::Vector3d ca = a.X_W * a.bound_center, cb = b.X_W * b.bound_center;
   double lb = (ca - cb).norm() - a.bound_radius - b.bound_radius;
   lb = std::max(lb, point_signed_distance(b, ca) - a.bound_radius);
   lb = std::max(lb, point_signed_distance(a, cb) - b.bound_radius);

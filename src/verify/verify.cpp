@@ -96,7 +96,8 @@ bool finite_options(const VerifyOptions& o) {
          o.acceleration_slack >= 0.0 && o.position_jump >= 0.0 && o.velocity_jump >= 0.0 &&
          o.acceleration_jump >= 0.0 && o.stop_velocity >= 0.0 && o.stop_acceleration >= 0.0 &&
          o.contact_window >= 0.0 && o.posture_tolerance >= 0.0 &&
-         o.contact_depth_slack >= 0.0 && o.max_contact_depth >= 0.0 && o.tilt_slack >= 0.0;
+         o.contact_depth_slack >= 0.0 && o.max_contact_depth >= 0.0 && o.tilt_slack >= 0.0 &&
+         o.exact_below > o.distance_tolerance;  // NaN fails too
 }
 
 // The phase names a movement may have, in order.
@@ -561,7 +562,15 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
           }
           // A contact pair is needed exactly where it is closer than its instant's depth too.
           const double floor = contact >= 0 ? std::min(ref[i], 0.0) : -kInf;
-          const double d = geo.pair_distance(i, std::max(*best, floor), &scratch);
+          const double skip = std::min(std::max(*best, floor), options.exact_below);
+          scratch.pair = -1;
+          const double d = geo.pair_distance(i, skip, &scratch);
+          if (scratch.pair != i) {  // bounded, not evaluated: the bound stands for a row never nearer
+            if (!(d < *best)) continue;
+            scratch.part = gp.a_name;
+            scratch.other = gp.b_name;
+            scratch.depth_exact = true;
+          }
           if (contact >= 0) {
             IntendedContact& c = pr.contacts[contact];
             if (floor - d > c.excess) {

@@ -3,3 +3,4 @@
 hump_add_test(NAME bench_test LABEL unit SOURCES bench_test.cpp)
 target_link_libraries(bench_test PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(bench_test hump_cli)
+hump_add_test(NAME bench_mbm_test LABEL unit SOURCES mbm_test.cpp)

@@ -30,6 +30,10 @@ struct BenchOptions {
   /// ≥ 1 (OMPL takes no seed 0). hump is deterministic and has no seed.
   std::uint32_t seed = 1;
   std::vector<int> movements;  ///< indices into Problem::task to bench; empty: all
+  /// m, the baselines' BaselineOptions::validity_margin; unset: its default.
+  std::optional<double> validity_margin;
+  /// m, hump's verify_plan VerifyOptions::exact_below (the verdict is the same).
+  double verify_exact_below = std::numeric_limits<double>::infinity();
 };
 
 /// A bad option: which (the BenchOptions field name: "trials", "planners", "time_limit",

@@ -25,17 +25,23 @@ const char* to_string(MbmGoal goal);
 
 /// The hump problem of one MotionBenchMaker problem: `robot` in `scene`, the request's start
 /// posture (joints the robot does not plan for, such as fixed fingers, are ignored), one move
-/// named "goal". The scene's allowed collision pairs leave the robot's self pairs. Throws
+/// named "goal". The scene's allowed collision pairs leave the robot's self pairs. The
+/// benchmark asks for collision-free motion, nothing more: every clearance of the settings is
+/// `clearance` (the goals are grasps, millimetres from the objects). Throws
 /// InputError (naming `request_file`) when a joint of the request's group is missing from the
 /// start state or the goal, or a value is outside the joint's limits by more than 1e-6.
 Problem make_mbm_problem(RobotModel robot, const MbmScene& scene, const MbmRequest& request,
-                         MbmGoal goal, const std::string& request_file);
+                         MbmGoal goal, const std::string& request_file, double clearance = 0.0);
 
 struct MbmOptions {
   std::vector<std::string> planners = {"hump", "rrtconnect"};  ///< bench_planner_names()
   MbmGoal goal = MbmGoal::kJoints;
   double time_limit = 5.0;  ///< s per baseline solve
   std::uint32_t seed = 1;   ///< the baselines' seed
+  double clearance = 0.0;   ///< m, every clearance of hump's settings (make_mbm_problem)
+  /// m, what every state a baseline accepts keeps on the true geometry (with the motion
+  /// resolution that follows from it, docs/baselines.md).
+  double validity_margin = 0.001;
 };
 
 /// One problem planned by one planner.

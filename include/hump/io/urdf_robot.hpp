@@ -16,6 +16,7 @@ namespace hump {
 enum class SphereSource {
   kUrdfSpheres,  ///< the URDF's own sphere collision elements (a `*_spherized.urdf`)
   kCover,        ///< a conservative cover of each link's collision shapes (sphere_cover.hpp)
+  kNone,         ///< none: the caller sets shapes.spheres (e.g. from a spherized URDF)
 };
 
 struct UrdfRobotOptions {

@@ -56,6 +56,11 @@ struct VerifyOptions {
   double max_contact_depth = 0.005;
   /// Slack on a held object's max_tilt (rad) where the scenario keeps it upright.
   double tilt_slack = 1e-9;
+  /// Distances are exact below this (m); a pair whose bounding spheres keep it farther apart
+  /// is not evaluated, and an obstacle never nearer is reported with that lower bound. The
+  /// verdict is the same whenever it exceeds distance_tolerance; a finite value makes meshes
+  /// cheap to verify (docs/verify.md).
+  double exact_below = std::numeric_limits<double>::infinity();
 };
 
 /// A held object kept upright (the scenario's keep_upright) during a phase: its largest tilt

@@ -1,0 +1,113 @@
+// MotionBenchMaker problems as hump problems: the robots and scenes agree (every start and goal
+// posture collision-free on the true meshes, as the benchmark's generator made them), joint
+// names map, goals as poses reach the goal posture's hand pose; and a small run of `run_mbm`.
+// Skipped, saying where to get the data, when it is not on this machine.
+#include <gtest/gtest.h>
+
+#include "hump/bench/mbm.hpp"
+#include "hump/io/input_error.hpp"
+#include "hump/robot/kinematics.hpp"
+#include "hump/verify/true_geometry.hpp"
+
+namespace hump {
+namespace {
+
+#define REQUIRE_MBM_DATA(dir)                   \
+  const std::string dir = mbm_data_dir();       \
+  if (dir.empty()) GTEST_SKIP() << kMbmDataMissing;
+
+TEST(MbmProblems, StartsAndGoalsAreCollisionFreeOnTheTrueMeshes) {
+  REQUIRE_MBM_DATA(dir);
+  for (const char* robot_name : {"panda", "ur5"}) {
+    const RobotModel robot = read_mbm_robot(dir + "/" + robot_name);
+    int checked = 0, colliding = 0;
+    for (const MbmProblemFiles& f : list_mbm_problems(dir + "/" + robot_name, {}, 1, 5)) {
+      const MbmRequest request = read_mbm_request(f.request_file);
+      const Problem p = make_mbm_problem(robot, read_mbm_scene(f.scene_file), request,
+                                         MbmGoal::kJoints, f.request_file);
+      TrueGeometry geometry(p.robot, p.scene);
+      for (const Eigen::VectorXd& q : {p.start_posture, *p.task[0].posture}) {
+        DistanceRecord worst;
+        const double d = geometry.min_distance(q, &worst);
+        ++checked;
+        if (d < -1e-4) {
+          ++colliding;
+          ADD_FAILURE() << robot_name << " " << f.scene << " " << f.number << ": " << worst.part
+                        << " / " << worst.other << " at " << d * 1e3 << " mm";
+        }
+      }
+    }
+    EXPECT_EQ(colliding, 0) << robot_name << ": of " << checked;
+  }
+}
+
+TEST(MbmProblems, APoseGoalIsTheGoalPosturesHandPose) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/panda");
+  const MbmProblemFiles f = list_mbm_problems(dir + "/panda", {"box"}, 1, 1).at(0);
+  const MbmScene scene = read_mbm_scene(f.scene_file);
+  const MbmRequest request = read_mbm_request(f.request_file);
+  const Problem joints = make_mbm_problem(robot, scene, request, MbmGoal::kJoints, f.request_file);
+  const Problem pose = make_mbm_problem(robot, scene, request, MbmGoal::kPose, f.request_file);
+  ASSERT_TRUE(joints.task[0].posture.has_value());
+  ASSERT_EQ(pose.task[0].target, "goal_pose");
+  const Kinematics kin(robot);
+  KinematicsData d = kin.make_data();
+  kin.forward(*joints.task[0].posture, d);
+  const Target* t = pose.scene.find_target("goal_pose");
+  ASSERT_NE(t, nullptr);
+  EXPECT_LT((t->X_WT.matrix() - d.X_WF[kin.palm_frame()].matrix()).cwiseAbs().maxCoeff(), 1e-12);
+  // The request's joint values by name, whatever their order in the file.
+  for (const auto& [name, value] : request.goal) {
+    int i = 0;
+    while (i < robot.arm_dof() && robot.joint_name(i) != name) ++i;
+    ASSERT_LT(i, robot.arm_dof()) << name;
+    EXPECT_DOUBLE_EQ((*joints.task[0].posture)[i], value) << name;
+  }
+}
+
+TEST(MbmProblems, AGoalOutsideTheJointLimitsIsAnInputError) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/panda");
+  const MbmProblemFiles f = list_mbm_problems(dir + "/panda", {"box"}, 1, 1).at(0);
+  MbmRequest request = read_mbm_request(f.request_file);
+  request.goal[0].second = 10.0;
+  try {
+    make_mbm_problem(robot, read_mbm_scene(f.scene_file), request, MbmGoal::kJoints, f.request_file);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), f.request_file);
+    EXPECT_NE(std::string(e.what()).find(request.goal[0].first), std::string::npos) << e.what();
+  }
+  request = read_mbm_request(f.request_file);
+  request.start.erase(request.start.begin());
+  EXPECT_THROW(make_mbm_problem(robot, read_mbm_scene(f.scene_file), request, MbmGoal::kJoints,
+                                f.request_file),
+               InputError);
+}
+
+TEST(MbmRun, EveryRecordIsComplete) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/panda");
+  MbmOptions o;
+  o.planners = {"hump"};
+  const MbmResult r = run_mbm(robot, list_mbm_problems(dir + "/panda", {"table_pick"}, 1, 2), o);
+  ASSERT_EQ(r.records.size(), 2u);
+  for (const MbmRecord& rec : r.records) {
+    EXPECT_EQ(rec.scene, "table_pick");
+    EXPECT_TRUE(std::isfinite(rec.time_ms));
+    if (rec.success) {
+      EXPECT_GT(rec.njs, 0.0);
+      EXPECT_GE(rec.nmu, 1.0);
+      EXPECT_GT(rec.duration, 0.0);
+    } else {
+      EXPECT_FALSE(rec.failure.empty());
+    }
+  }
+  const std::string md = mbm_markdown(r);
+  EXPECT_NE(md.find("## table_pick"), std::string::npos);
+  EXPECT_NE(mbm_json(r).find("\"schema\": \"hump.mbm/1\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hump
