@@ -392,51 +392,54 @@ class Reader {
   void build_frames(RobotModel& m) {
     std::set<std::string> on_path;
     for (const auto& j : path_) on_path.insert(j->name);
-    std::vector<std::pair<urdf::LinkConstSharedPtr, int>> stack{{urdf_->getLink(base_), -1}};
-    while (!stack.empty()) {
-      const auto [link, index] = stack.back();
-      stack.pop_back();
+    // Stack of (joint, its parent link's chain index); a frame is made when popped.
+    std::vector<std::pair<urdf::JointSharedPtr, int>> stack;
+    auto push_children = [&](const urdf::LinkConstSharedPtr& link, int index) {
       std::vector<urdf::JointSharedPtr> joints = link->child_joints;
-      // Reverse file order on the stack: the first child is visited first.
+      // Reverse file order on the stack: the first child in the file is visited first.
       std::sort(joints.begin(), joints.end(), [&](const auto& a, const auto& b) {
         return joint_line(a->name) > joint_line(b->name);
       });
-      for (const urdf::JointSharedPtr& j : joints) {
-        const urdf::LinkConstSharedPtr child = urdf_->getLink(j->child_link_name);
-        ChainFrame f;
-        f.link = child->name;
-        f.joint = j->name;
-        f.parent = index;
-        f.origin = to_isometry(j->parent_to_joint_origin_transform);
-        const std::string field = "joint[" + j->name + "]";
-        if (!f.origin.matrix().allFinite())
-          fail(file_, joint_line(j->name), field + ".origin",
-               "found a number that is not finite, expected finite xyz and rpy");
-        const bool moving = j->type == urdf::Joint::REVOLUTE ||
-                            j->type == urdf::Joint::CONTINUOUS || j->type == urdf::Joint::PRISMATIC;
-        const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-        if (on_path.count(j->name)) {
-          if (!moving && j->type != urdf::Joint::FIXED)
-            fail(file_, joint_line(j->name), field + ".type",
-                 "found a " + std::string(j->type == urdf::Joint::FLOATING ? "floating" : "planar") +
-                     " joint on the chain from " + base_ + " to " + tip_ +
-                     ", expected revolute, continuous, prismatic or fixed");
-          if (moving) {
-            if (!axis.allFinite() || axis.norm() < 1e-12)
-              fail(file_, joint_line(j->name), field + ".axis",
-                   "found (" + fmt(axis.x()) + " " + fmt(axis.y()) + " " + fmt(axis.z()) +
-                       "), expected a non-zero finite axis");
-            f.type = j->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
-            f.variable = static_cast<int>(variables_.size());
-            variables_.push_back(j);
-          }
+      for (const urdf::JointSharedPtr& j : joints) stack.emplace_back(j, index);
+    };
+    push_children(urdf_->getLink(base_), -1);
+    while (!stack.empty()) {
+      const auto [j, index] = stack.back();
+      stack.pop_back();
+      const urdf::LinkConstSharedPtr child = urdf_->getLink(j->child_link_name);
+      ChainFrame f;
+      f.link = child->name;
+      f.joint = j->name;
+      f.parent = index;
+      f.origin = to_isometry(j->parent_to_joint_origin_transform);
+      const std::string field = "joint[" + j->name + "]";
+      if (!f.origin.matrix().allFinite())
+        fail(file_, joint_line(j->name), field + ".origin",
+             "found a number that is not finite, expected finite xyz and rpy");
+      const bool moving = j->type == urdf::Joint::REVOLUTE ||
+                          j->type == urdf::Joint::CONTINUOUS || j->type == urdf::Joint::PRISMATIC;
+      const Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+      if (on_path.count(j->name)) {
+        if (!moving && j->type != urdf::Joint::FIXED)
+          fail(file_, joint_line(j->name), field + ".type",
+               "found a " + std::string(j->type == urdf::Joint::FLOATING ? "floating" : "planar") +
+                   " joint on the chain from " + base_ + " to " + tip_ +
+                   ", expected revolute, continuous, prismatic or fixed");
+        if (moving) {
+          if (!axis.allFinite() || axis.norm() < 1e-12)
+            fail(file_, joint_line(j->name), field + ".axis",
+                 "found (" + fmt(axis.x()) + " " + fmt(axis.y()) + " " + fmt(axis.z()) +
+                     "), expected a non-zero finite axis");
+          f.type = j->type == urdf::Joint::PRISMATIC ? JointType::kPrismatic : JointType::kRevolute;
+          f.variable = static_cast<int>(variables_.size());
+          variables_.push_back(j);
         }
-        // Every joint off the chain is fixed at 0 (fingers, tools).
-        if (axis.allFinite() && axis.norm() > 1e-12) f.axis = axis.normalized();
-        link_frame_[f.link] = static_cast<int>(m.chain.size()) + 1;
-        m.chain.push_back(f);
-        stack.emplace_back(child, static_cast<int>(m.chain.size()) - 1);
       }
+      // Every joint off the chain is fixed at 0 (fingers, tools).
+      if (axis.allFinite() && axis.norm() > 1e-12) f.axis = axis.normalized();
+      link_frame_[f.link] = static_cast<int>(m.chain.size()) + 1;
+      m.chain.push_back(f);
+      push_children(child, static_cast<int>(m.chain.size()) - 1);
     }
     link_frame_[base_] = 0;
     // Variables in chain order base → tip (DFS meets them in that order along the path).

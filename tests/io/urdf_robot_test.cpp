@@ -264,10 +264,12 @@ TEST(UrdfRobot, MinimalRobotGeometryAndPairs) {
   for (const auto& [link, c] : count) EXPECT_LE(c, 32) << link;
   EXPECT_EQ(count["l3"], 1);
   // Pairs: not parent–child (base–l1, l1–l2, l2–l3), not disabled (l3–base), not rigid
-  // together (the fingers with each other and with l3: no posture joint between them).
+  // together (the fingers with each other and with l3: no posture joint between them; the
+  // prismatic finger joint is off the chain, so fixed).
   using Pair = std::pair<std::string, std::string>;
   const std::vector<Pair> expected = {{"base", "l2"}, {"base", "left_finger"}, {"base", "right_finger"},
-                                      {"l1", "l3"}, {"l1", "left_finger"}, {"l1", "right_finger"}};
+                                      {"l1", "l3"}, {"l1", "left_finger"}, {"l1", "right_finger"},
+                                      {"l2", "left_finger"}, {"l2", "right_finger"}};
   EXPECT_EQ(m.shapes.self_pairs, expected);
 }
 
@@ -488,7 +490,7 @@ TEST_P(BadUrdfFile, NamesFileLineAndField) {
 const BadUrdf kBadCases[] = {
   {"joint_missing_parent.urdf", "", "", false, 30, "joint[j2].parent", "missing element, expected <parent link=\"...\"/>"},
   {"unknown_link.urdf", "", "", false, 44, "joint[j3].child", "found link \"l33\", expected a link of the robot"},
-  {"bad_xml.urdf", "", "", false, 86, "", "found malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
+  {"bad_xml.urdf", "", "", false, 50, "", "found malformed XML (XML_ERROR_MISMATCHED_ELEMENT)"},
   {"mesh_missing.urdf", "", "", false, 37, "link[l2].collision[0].mesh.filename", "found mesh \"package://meshes/no_such_mesh.obj\" but no such file"},
   {"mesh_unreadable.urdf", "", "", false, 37, "link[l2].collision[0].mesh.filename", "cannot use mesh \"package://meshes/cube.obj\""},
   {"zero_box.urdf", "", "", false, 12, "link[base].collision[0].box.size", "found 0, expected a size > 0 (m)"},
@@ -498,7 +500,7 @@ const BadUrdf kBadCases[] = {
   {"", "state_unknown_joint.srdf", "", true, 15, "group_state[bent].joint[j9]", "found joint \"j9\" (not in the URDF), expected a joint of group arm: j1, j2, j3"},
   {"", "state_bad_value.srdf", "", true, 11, "group_state[ready].joint[j2].value", "found \"nan\", expected a finite number"},
   {"", "disabled_unknown_link.srdf", "", true, 20, "disable_collisions.link2", "found link \"bsae\""},
-  {"", "bad_xml.srdf", "", true, 13, "", "found malformed XML (XML_ERROR_MISMATCHED_ELEMENT), expected an SRDF file"},
+  {"", "bad_xml.srdf", "", true, 9, "", "found malformed XML (XML_ERROR_MISMATCHED_ELEMENT), expected an SRDF file"},
 };
 // clang-format on
 
