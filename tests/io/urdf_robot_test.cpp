@@ -403,7 +403,8 @@ void check_spherized(const std::string& robot) {
   std::cout << robot << ": spherized URDF " << n << " spheres, mean radius " << mean * 1000
             << " mm; cover (budget " << UrdfRobotOptions{}.sphere_budget << ") "
             << meshed.shapes.spheres.size() << " spheres, mean radius " << cover_mean * 1000
-            << " mm; " << meshed.shapes.self_pairs.size() << " self pairs\n";
+            << " mm; " << meshed.shapes.self_pairs.size() << " self pairs; gripper width "
+            << meshed.gripper.width * 1000 << " mm, depth " << meshed.gripper.depth * 1000 << " mm\n";
 }
 
 TEST(UrdfRobot, PandaSpherizedSphereCounts) {

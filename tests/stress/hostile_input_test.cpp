@@ -83,6 +83,7 @@ class HostileInput : public ::testing::Test {
 TEST_F(HostileInput, EveryCorpusFileExitsWith2WithALocatedMessageAndWritesNothing) {
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kBadDir)) {
+    if (!entry.is_regular_file()) continue;  // urdf/: the URDF reader's corpus (io tests)
     const fs::path bad = entry.path();
     const std::string name = bad.filename().string();
     const fs::path scenario = name.starts_with("scenario_") ? bad : wrapper(bad);
