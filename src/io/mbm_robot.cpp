@@ -8,7 +8,8 @@
 
 namespace hump {
 
-RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres) {
+RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres,
+                          const Eigen::Isometry3d& hand_offset) {
   namespace fs = std::filesystem;
   const fs::path dir(robot_dir);
   const std::string name = fs::path(robot_dir).lexically_normal().filename().empty()
@@ -25,6 +26,7 @@ RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres) {
   UrdfRobotOptions o;
   o.urdf = need(name + ".urdf");
   o.srdf = need(name + ".srdf");
+  o.hand_offset = hand_offset;
   o.spheres = spheres == MbmSpheres::kCover ? SphereSource::kCover : SphereSource::kNone;
   RobotModel robot = read_urdf_robot(o);
   if (spheres == MbmSpheres::kCover) return robot;

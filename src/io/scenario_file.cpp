@@ -143,8 +143,15 @@ std::string existing_file(const YamlNode& map, const std::string& base_dir,
 // A URDF robot: {urdf: PATH, srdf: PATH, spheres: cover | PATH of a spherized URDF, group: NAME},
 // or a MotionBenchMaker robot by name: {mbm: panda} (docs/robot-urdf.md).
 RobotModel read_urdf_section(const YamlNode& node, const std::string& base_dir) {
+  // The hand frame in the tip link's frame (a UR5's tip has its x along the tool, say).
+  Eigen::Isometry3d hand = Eigen::Isometry3d::Identity();
+  if (const std::optional<YamlNode> h = node.find("hand")) {
+    h->expect_map("the hand frame in the tip link's frame: {position: [x, y, z], euler_zyx: [a, b, c]}");
+    h->check_keys(kPoseKeys);
+    hand = read_pose(*h, Orientation::kOptional);
+  }
   if (const std::optional<YamlNode> mbm = node.find("mbm")) {
-    node.check_keys({"mbm", "spheres"});
+    node.check_keys({"mbm", "spheres", "hand"});
     const std::string name = mbm->string("a MotionBenchMaker robot: panda or ur5");
     if (name != "panda" && name != "ur5")
       mbm->fail("found \"" + name + "\", expected a MotionBenchMaker robot: panda or ur5");
@@ -158,10 +165,11 @@ RobotModel read_urdf_section(const YamlNode& node, const std::string& base_dir) 
       else if (v != "spherized")
         s->fail("found \"" + v + "\", expected spherized or cover");
     }
-    return read_mbm_robot(dir + "/" + name, spheres);
+    return read_mbm_robot(dir + "/" + name, spheres, hand);
   }
-  node.check_keys({"urdf", "srdf", "spheres", "group"});
+  node.check_keys({"urdf", "srdf", "spheres", "group", "hand"});
   UrdfRobotOptions o;
+  o.hand_offset = hand;
   o.urdf = existing_path(node.get("urdf", "the URDF file"), base_dir, "URDF file");
   if (node.has("srdf")) o.srdf = existing_path(node.get("srdf", "the SRDF file"), base_dir, "SRDF file");
   if (const std::optional<YamlNode> g = node.find("group")) o.group = g->string("an SRDF group");

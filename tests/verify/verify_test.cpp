@@ -510,3 +510,56 @@ TEST(VerifyInputs, APlanOfAnotherTaskIsRejectedAndAFailedMovementHasNothingToChe
 
 }  // namespace
 }  // namespace hump
+
+namespace hump {
+namespace {
+
+// exact_below skips what its bound keeps far: the verdict, every violation and every distance
+// below the bound are those of the full check; a row never nearer holds a lower bound.
+TEST(VerifyOptionsExactBelow, SameVerdictAndTheSameDistancesBelowIt) {
+  for (const char* name : {"pick_place_move", "drink_pick"}) {
+    Planned p = planned(name);
+    // An intruder so that there is a violation to find as well.
+    const PhaseResult& phase = p.plan.movements[0].phases[0];
+    Object intruder;
+    intruder.name = "intruder";
+    intruder.shape = Box{Eigen::Vector3d(0.04, 0.04, 0.04)};
+    intruder.X_WO.translation() =
+        palm_at(p.problem.robot, phase.trajectory.evaluate(phase.trajectory.duration() / 2).q);
+    p.problem.scene.objects.push_back(intruder);
+    const VerifyReport full = verify_plan(p.problem, p.plan);
+    VerifyOptions o;
+    o.exact_below = 0.02;
+    const VerifyReport fast = verify_plan(p.problem, p.plan, o);
+    EXPECT_EQ(full.clean(), fast.clean()) << name;
+    EXPECT_EQ(full.violations(), fast.violations()) << name;
+    ASSERT_EQ(full.movements.size(), fast.movements.size());
+    int below = 0, bounded = 0;
+    for (std::size_t m = 0; m < full.movements.size(); ++m)
+      for (std::size_t k = 0; k < full.movements[m].phases.size(); ++k) {
+        const auto& a = full.movements[m].phases[k].distances;
+        const auto& b = fast.movements[m].phases[k].distances;
+        ASSERT_EQ(a.size(), b.size());
+        for (std::size_t r = 0; r < a.size(); ++r) {
+          if (a[r].distance < o.exact_below) {
+            ++below;
+            EXPECT_DOUBLE_EQ(a[r].distance, b[r].distance) << name << " " << a[r].obstacle;
+            EXPECT_EQ(a[r].part, b[r].part) << name << " " << a[r].obstacle;
+          } else {
+            ++bounded;
+            EXPECT_LE(b[r].distance, a[r].distance + 1e-12) << name << " " << a[r].obstacle;
+            EXPECT_GE(b[r].distance, o.exact_below) << name << " " << a[r].obstacle;
+          }
+        }
+      }
+    EXPECT_GT(below, 0) << name;
+    EXPECT_GT(bounded, 0) << name;
+  }
+  VerifyOptions bad;
+  bad.exact_below = 0.0;
+  EXPECT_THROW(verify_plan(planned("move_free").problem, planned("move_free").plan, bad),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hump

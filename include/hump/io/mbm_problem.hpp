@@ -85,6 +85,8 @@ enum class MbmSpheres { kSpherized, kCover };
 /// The robot of a MotionBenchMaker folder `robot_dir` named R: R.urdf (links, joints, collision
 /// meshes for verify), R.srdf (the first group with a chain, named states, disabled pairs) and,
 /// for kSpherized, R_spherized.urdf (the spheres). Throws InputError naming a missing file.
-RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres = MbmSpheres::kSpherized);
+/// `hand_offset`: the hand frame in the group's tip link's frame.
+RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres = MbmSpheres::kSpherized,
+                          const Eigen::Isometry3d& hand_offset = Eigen::Isometry3d::Identity());
 
 }  // namespace hump
