@@ -4,7 +4,9 @@
 // one process, written to DIR as mbm.json and mbm.md (docs/mbm.md). Progress on stderr, one line
 // per scene and planner. Exit 0 when the benchmark ran (planner failures are data), 2 for
 // invalid input, 1 on I/O errors.
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -72,6 +74,17 @@ std::pair<int, int> parse_range(const std::string& text) {
 int run_mbm_command(const MbmArgs& args) {
   MbmOptions o;
   o.planners = split_list(args.planners);
+  const std::vector<std::string> known = bench_planner_names();
+  if (o.planners.empty())
+    throw InputError("--planners", 0, 0, "", "found none, expected planner names");
+  for (const std::string& p : o.planners)
+    if (std::find(known.begin(), known.end(), p) == known.end() ||
+        std::count(o.planners.begin(), o.planners.end(), p) > 1) {
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw InputError("--planners", 0, 0, "",
+                       "found \"" + p + "\" (unknown or repeated), expected some of " + list);
+    }
   if (args.goal == "joints")
     o.goal = MbmGoal::kJoints;
   else if (args.goal == "pose")

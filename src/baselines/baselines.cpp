@@ -301,13 +301,23 @@ BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlann
     for (const ContactRule& c : contacts.rules()) ph.contacts.push_back(c.label());
     ph.motion_resolution = contacts.any_contact() ? contact_resolution : r.motion_resolution;
     int checks = 0;
+    // The planner's own model where the caller gives one (phases without intended contacts);
+    // the result is still checked on the true geometry afterwards.
+    const bool own_model = o.validity && !contacts.any_contact();
+    auto state_valid = [&](const Eigen::VectorXd& x, std::string* reason) {
+      if (!own_model) return contacts.valid(x, o.validity_margin, reason);
+      const bool ok = o.validity(x);
+      if (!ok && reason) *reason = "in collision in the planner's model";
+      return ok;
+    };
+    const std::string model = own_model ? "the planner's model" : "true geometry, margin " + mm(o.validity_margin);
     const PostureValidity valid = [&](const Eigen::VectorXd& x) {
       ++checks;
-      return contacts.valid(x, o.validity_margin);
+      return state_valid(x, nullptr);
     };
     std::string why;
-    if (!contacts.valid(q, o.validity_margin, &why))
-      return fail("start posture in collision (true geometry, margin " + mm(o.validity_margin) + "): " + why);
+    if (!state_valid(q, &why))
+      return fail("start posture in collision (" + model + "): " + why);
 
     // Hand first: the phase's hand at the start's arm posture.
     Eigen::VectorXd q_hand = q;
@@ -334,13 +344,13 @@ BaselineResult plan_baseline(const Problem& problem, int movement, BaselinePlann
       goal.head(n) = *ps.arm;
       ph.ik.status = IkStatus::kOk;
       ph.ik.q = goal;
-      if (!contacts.valid(goal, o.validity_margin, &why))
-        return fail("goal posture in collision (true geometry, margin " + mm(o.validity_margin) + "): " + why);
+      if (!state_valid(goal, &why))
+        return fail("goal posture in collision (" + model + "): " + why);
     } else {
       ph.X_WP_goal = *ps.X_WP;
       IkOptions phase_ik = ik;
       phase_ik.polish = ps.contact_goal;
-      ph.ik = solve_ik(robot, [&](const Eigen::VectorXd& x) { return contacts.valid(x, o.validity_margin); },
+      ph.ik = solve_ik(robot, [&](const Eigen::VectorXd& x) { return state_valid(x, nullptr); },
                        ph.X_WP_goal, ps.hand, q.head(n), phase_ik);
       ph.ik_ms = ms_since(t0);
       r.ik_ms += ph.ik_ms;

@@ -12,8 +12,10 @@
 #include "hump/baselines/baselines.hpp"
 #include "hump/metrics/hand_path.hpp"
 #include "hump/metrics/measures.hpp"
+#include "hump/plan/collision_set.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/plan/settings.hpp"
+#include "hump/plan/target_posture.hpp"
 #include "hump/robot/kinematics.hpp"
 #include "hump/verify/verify.hpp"
 
@@ -116,6 +118,23 @@ RunMeasures baseline_measures(const Kinematics& kin, const SampledTrajectory& s)
   return out;
 }
 
+// hump's sphere model of the problem's scene, every clearance `margin`: a posture is valid
+// when every pair keeps it.
+PostureValidity planner_model_validity(const Problem& problem, double margin) {
+  PlannerSettings s = problem.settings;
+  s.obstacle_clearance = s.body_clearance = s.target_clearance = s.self_clearance = margin;
+  auto set = std::make_shared<ClearanceSet>(
+      make_target_clearances(problem.robot, problem.scene, TargetClearanceSpec{}, s));
+  auto kin = std::make_shared<Kinematics>(problem.robot);
+  auto data = std::make_shared<KinematicsData>(kin->make_data());
+  auto g = std::make_shared<Eigen::VectorXd>(set->size());
+  return [set, kin, data, g](const Eigen::VectorXd& q) {
+    kin->forward(q, *data);
+    set->evaluate(*data, *g);
+    return g->size() == 0 || g->minCoeff() >= 0.0;
+  };
+}
+
 BenchRun baseline_run(const Problem& problem, const Kinematics& kin, int movement,
                       BaselinePlanner planner, const BenchOptions& options, int trial,
                       const Eigen::VectorXd& start) {
@@ -130,6 +149,9 @@ BenchRun baseline_run(const Problem& problem, const Kinematics& kin, int movemen
   o.time_limit = options.time_limit;
   o.start = start;
   if (options.validity_margin) o.validity_margin = *options.validity_margin;
+  const MovementSpec& spec = problem.task[static_cast<size_t>(movement)];
+  if (options.baselines_on_planner_model && movement == 0 && spec.type == MovementType::kMove)
+    o.validity = planner_model_validity(problem, o.validity_margin);
   BaselineResult r;
   const auto t0 = std::chrono::steady_clock::now();
   try {

@@ -110,6 +110,7 @@ MbmResult run_mbm(const RobotModel& robot, const std::vector<MbmProblemFiles>& p
   bench.seed = options.seed;
   bench.validity_margin = options.validity_margin;
   bench.verify_exact_below = 0.01;  // the verdict only: meshes are slow to measure exactly
+  bench.baselines_on_planner_model = true;  // the same spheres as hump: a race on one model
   for (const MbmProblemFiles& files : problems) {
     const Problem problem = make_mbm_problem(robot, read_mbm_scene(files.scene_file),
                                              read_mbm_request(files.request_file), options.goal,

@@ -4,6 +4,9 @@
 // Skipped, saying where to get the data, when it is not on this machine.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "../support/cli_run.hpp"
 #include "hump/bench/mbm.hpp"
 #include "hump/io/input_error.hpp"
 #include "hump/robot/kinematics.hpp"
@@ -107,6 +110,41 @@ TEST(MbmRun, EveryRecordIsComplete) {
   const std::string md = mbm_markdown(r);
   EXPECT_NE(md.find("## table_pick"), std::string::npos);
   EXPECT_NE(mbm_json(r).find("\"schema\": \"hump.mbm/1\""), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hump
+
+
+namespace hump {
+namespace {
+
+TEST(MbmCli, BadOptionsExitWith2AndSayWhich) {
+  const std::string dir = mbm_data_dir().empty() ? "/no/such/robot" : mbm_data_dir() + "/panda";
+  for (const std::string& bad :
+       {std::string("--goal sideways"), std::string("--problems 5-1"), std::string("--problems x"),
+        std::string("--time-limit 0"), std::string("--spheres none"), std::string("--planners hump,foo"),
+        std::string("--planners hump,hump"), std::string("--scenes no_such_scene")}) {
+    const test::CliRun r = test::run_cli("mbm " + dir + " " + bad + " --out /tmp/hump_mbm_cli_bad");
+    EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.out;
+    if (bad.rfind("--scenes", 0) != 0 || !mbm_data_dir().empty())
+      EXPECT_NE(r.out.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << "\n" << r.out;
+  }
+  const test::CliRun missing = test::run_cli("mbm /no/such/robot --out /tmp/hump_mbm_cli_bad");
+  EXPECT_EQ(missing.exit_code, 2) << missing.out;
+  EXPECT_NE(missing.out.find("robot.urdf"), std::string::npos) << missing.out;
+}
+
+TEST(MbmCli, ARunWritesTheJsonAndTheTables) {
+  REQUIRE_MBM_DATA(dir);
+  const std::string out = "/tmp/hump_mbm_cli_run";
+  std::filesystem::remove_all(out);
+  const test::CliRun r =
+      test::run_cli("mbm " + dir + "/panda --planners hump --scenes cage --problems 1 --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("cage / hump: "), std::string::npos) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(out + "/mbm.json"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/mbm.md"));
 }
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "../support/chain_arm.hpp"
+#include "hump/io/mbm_problem.hpp"
+#include "hump/io/scenario_file.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/robot/kinematics.hpp"
 #include "hump/verify/verify.hpp"
@@ -83,6 +85,28 @@ TEST(ChainPlanner, AMoveToAPoseSelectsAPostureThatReachesIt) {
             p.settings.position_tolerance + 1e-6);
   const VerifyReport report = verify_plan(p, plan);
   for (const std::string& v : report.violations()) ADD_FAILURE() << v;
+}
+
+// The examples' Panda and UR5 tasks (their robots from the MotionBenchMaker data): every
+// movement plans, the task verifies clean on the true meshes, and the can stays upright.
+TEST(UrdfExamples, PandaAndUr5PickPlaceMovePlanAndVerifyClean) {
+  if (mbm_data_dir().empty()) GTEST_SKIP() << kMbmDataMissing;
+  for (const char* name : {"panda_pick_place", "ur5_pick_place"}) {
+    const Problem p = read_scenario_file(std::string(HUMP_SOURCE_DIR) + "/examples/scenarios/" +
+                                         name + ".yaml");
+    EXPECT_EQ(p.robot.hand_kind, HandKind::kParallelGripper);
+    const Plan plan = plan_task(p);
+    ASSERT_TRUE(plan.ok()) << name << ": " << plan.movements.back().name << " "
+                           << plan.movements.back().failure_phase << ": "
+                           << plan.movements.back().failure_reason;
+    for (const MovementResult& m : plan.movements)
+      if (m.tilt) EXPECT_LE(m.tilt->largest, m.tilt->allowed + 1e-9) << name << " " << m.name;
+    VerifyOptions o;
+    o.exact_below = 0.01;  // the verdict of the full check, at a fraction of its cost on meshes
+    const VerifyReport report = verify_plan(p, plan, o);
+    EXPECT_TRUE(report.clean()) << name;
+    for (const std::string& v : report.violations()) ADD_FAILURE() << name << ": " << v;
+  }
 }
 
 }  // namespace

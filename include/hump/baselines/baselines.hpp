@@ -209,6 +209,11 @@ struct BaselineOptions {
   double contact_zone = 0.03;
   /// Approach and retreat: the straight joint segment when it is valid, OMPL only when not.
   bool straight_first = true;
+  /// Where set, the states of a phase without intended contacts are valid when this says so
+  /// (e.g. hump's own sphere model, faster than FCL on meshes) instead of the true geometry
+  /// with validity_margin; give a motion_resolution that suits it. The path is still checked
+  /// on the true geometry (check_baseline_result).
+  PostureValidity validity;
 };
 
 /// One phase of a baseline movement: its part of the path and what it cost.

@@ -34,6 +34,11 @@ struct BenchOptions {
   std::optional<double> validity_margin;
   /// m, hump's verify_plan VerifyOptions::exact_below (the verdict is the same).
   double verify_exact_below = std::numeric_limits<double>::infinity();
+  /// The baselines plan a first movement that is a move on hump's own sphere model (its
+  /// spheres, obstacles and self pairs, every clearance the validity margin, checked at the
+  /// motion resolution that keeps every sphere within the margin between checks), not on FCL;
+  /// their paths are still checked on the true geometry. Other movements: the true geometry.
+  bool baselines_on_planner_model = false;
 };
 
 /// A bad option: which (the BenchOptions field name: "trials", "planners", "time_limit",
