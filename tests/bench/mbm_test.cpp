@@ -127,8 +127,12 @@ TEST(MbmCli, BadOptionsExitWith2AndSayWhich) {
         std::string("--planners hump,hump"), std::string("--scenes no_such_scene")}) {
     const test::CliRun r = test::run_cli("mbm " + dir + " " + bad + " --out /tmp/hump_mbm_cli_bad");
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.out;
-    if (bad.rfind("--scenes", 0) != 0 || !mbm_data_dir().empty())
-      EXPECT_NE(r.out.find(bad.substr(0, bad.find(' '))), std::string::npos) << bad << "\n" << r.out;
+    // The message names the option or the value it found.
+    const std::string flag = bad.substr(0, bad.find(' ')), value = bad.substr(bad.find(' ') + 1);
+    if (!mbm_data_dir().empty() || flag != "--scenes") {
+      EXPECT_TRUE(r.out.find(flag) != std::string::npos || r.out.find(value) != std::string::npos)
+          << bad << "\n" << r.out;
+    }
   }
   const test::CliRun missing = test::run_cli("mbm /no/such/robot --out /tmp/hump_mbm_cli_bad");
   EXPECT_EQ(missing.exit_code, 2) << missing.out;

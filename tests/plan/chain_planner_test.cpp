@@ -100,7 +100,9 @@ TEST(UrdfExamples, PandaAndUr5PickPlaceMovePlanAndVerifyClean) {
                            << plan.movements.back().failure_phase << ": "
                            << plan.movements.back().failure_reason;
     for (const MovementResult& m : plan.movements)
-      if (m.tilt) EXPECT_LE(m.tilt->largest, m.tilt->allowed + 1e-9) << name << " " << m.name;
+      if (m.tilt) {
+        EXPECT_LE(m.tilt->largest, m.tilt->allowed + 1e-9) << name << " " << m.name;
+      }
     VerifyOptions o;
     o.exact_below = 0.01;  // the verdict of the full check, at a fraction of its cost on meshes
     const VerifyReport report = verify_plan(p, plan, o);
