@@ -102,8 +102,8 @@ int run_mbm_command(const MbmArgs& args) {
     throw InputError("--spheres", 0, 0, "",
                      "found \"" + args.spheres + "\", expected spherized or cover");
 
-  const RobotModel robot = read_mbm_robot(args.robot_dir, spheres);
   const auto [first, last] = parse_range(args.problems);
+  const RobotModel robot = read_mbm_robot(args.robot_dir, spheres);
   const std::vector<MbmProblemFiles> problems =
       list_mbm_problems(args.robot_dir, split_list(args.scenes), first, last);
   const std::string out =

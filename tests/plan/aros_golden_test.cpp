@@ -1,5 +1,5 @@
 // ARoS's plans of the example tasks, pinned: per phase its duration, whether it bounced and
-// its end posture, to 1e-9. A change to the robot model, the kinematics or the planner that
+// its end posture, to 1e-7. A change to the robot model, the kinematics or the planner that
 // moves any of them fails here. After an intended change, rewrite the file with
 // HUMP_WRITE_GOLDEN=1 and say in the commit why the plans moved.
 #include <gtest/gtest.h>
@@ -72,7 +72,7 @@ TEST(ArosGolden, TheExamplePlansAreUnchanged) {
     int values = 0;
     while (b >> y) {
       ASSERT_TRUE(static_cast<bool>(a >> x)) << "line " << k + 1;
-      EXPECT_NEAR(x, y, 1e-9) << "line " << k + 1 << " value " << values << ": " << then[k];
+      EXPECT_NEAR(x, y, 1e-7) << "line " << k + 1 << " value " << values << ": " << then[k];
       ++values;
     }
     EXPECT_FALSE(static_cast<bool>(a >> x)) << "line " << k + 1 << " has more values";

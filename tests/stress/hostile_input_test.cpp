@@ -18,6 +18,7 @@
 
 #include "../support/cli_run.hpp"
 #include "hump/io/input_error.hpp"
+#include "hump/io/mbm_problem.hpp"
 #include "hump/io/scenario_file.hpp"
 
 namespace hump {
@@ -167,6 +168,10 @@ TEST(ObjectInBody, EveryExampleAndTestScenarioStillReads) {
   for (const char* dir : {"examples/scenarios", "tests/data/scenarios", "tests/stress/data"})
     for (const auto& entry : fs::recursive_directory_iterator(fs::path(HUMP_SOURCE_DIR) / dir)) {
       if (entry.path().extension() != ".yaml") continue;
+      // A MotionBenchMaker robot needs that data (docs/robot-urdf.md); without it, skip.
+      std::ifstream in(entry.path());
+      const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (text.find("robot: {mbm:") != std::string::npos && mbm_data_dir().empty()) continue;
       ++files;
       EXPECT_NO_THROW(read_scenario_file(entry.path().string())) << entry.path();
     }
