@@ -32,6 +32,7 @@ struct MbmArgs {
   std::string goal = "joints";
   std::string spheres = "spherized";
   double time_limit = 5.0;
+  double check_period = 1e-3;
 };
 
 std::vector<std::string> split_list(const std::string& list) {
@@ -95,6 +96,10 @@ int run_mbm_command(const MbmArgs& args) {
     throw InputError("--time-limit", 0, 0, "",
                      "found " + std::to_string(args.time_limit) + ", expected seconds > 0");
   o.time_limit = args.time_limit;
+  if (!(args.check_period >= 1e-5 && args.check_period <= 0.1))
+    throw InputError("--check-period", 0, 0, "",
+                     "found " + std::to_string(args.check_period) + ", expected seconds in [1e-5, 0.1]");
+  o.check_period = args.check_period;
   MbmSpheres spheres = MbmSpheres::kSpherized;
   if (args.spheres == "cover")
     spheres = MbmSpheres::kCover;
@@ -161,6 +166,9 @@ Command add_mbm_command(CLI::App& root) {
   sub->add_option("--goal", args->goal, "joints (the request's goal posture) or pose (its hand pose)")
       ->capture_default_str();
   sub->add_option("--time-limit", args->time_limit, "Seconds per baseline solve (> 0)")
+      ->capture_default_str();
+  sub->add_option("--check-period", args->check_period,
+                  "Seconds between the true-geometry checks of every result (verify's sample period)")
       ->capture_default_str();
   sub->add_option("--spheres", args->spheres,
                   "The planner's spheres: spherized (ROBOT_spherized.urdf) or cover (of the meshes)")

@@ -175,7 +175,9 @@ BenchRun baseline_run(const Problem& problem, const Kinematics& kin, int movemen
   }
   run.measures = baseline_measures(kin, r.samples);
   // In the movement's scene state (what is held, what was placed), as hump verify does.
-  const BaselineCheck c = check_baseline_result(problem, movement, r);
+  BaselineCheckOptions check;
+  check.sample_period = options.check_period;
+  const BaselineCheck c = check_baseline_result(problem, movement, r, check);
   RunCheck rc;
   rc.clean = c.clean();
   rc.violations = static_cast<int>(c.violations.size());
@@ -210,6 +212,7 @@ struct VerifyCache {
   std::string error;
 
   double exact_below = std::numeric_limits<double>::infinity();
+  double sample_period = 1e-3;
 
   void update(const Problem& problem, const Plan& p) {
     if (plan && same_motion(*plan, p)) return;
@@ -219,6 +222,7 @@ struct VerifyCache {
     try {
       VerifyOptions o;
       o.exact_below = exact_below;
+      o.sample_period = sample_period;
       report = verify_plan(problem, p, o);
     } catch (const std::exception& e) {
       error = e.what();  // a plan that does not fit its problem: a bug, shown per run
@@ -430,6 +434,7 @@ BenchResult run_bench(const Problem& problem, const BenchOptions& options,
     apply_solver_choice(variant.settings, *choice);
     VerifyCache verified;
     verified.exact_below = options.verify_exact_below;
+    verified.sample_period = options.check_period;
     for (int t = 0; t < options.trials; ++t) {
       Plan plan = plan_task(variant);
       std::vector<BenchRun> trial_runs =

@@ -111,6 +111,7 @@ MbmResult run_mbm(const RobotModel& robot, const std::vector<MbmProblemFiles>& p
   bench.validity_margin = options.validity_margin;
   bench.verify_exact_below = 0.01;  // the verdict only: meshes are slow to measure exactly
   bench.baselines_on_planner_model = true;  // the same spheres as hump: a race on one model
+  bench.check_period = options.check_period;
   for (const MbmProblemFiles& files : problems) {
     const Problem problem = make_mbm_problem(robot, read_mbm_scene(files.scene_file),
                                              read_mbm_request(files.request_file), options.goal,
@@ -156,6 +157,9 @@ std::string mbm_json(const MbmResult& result) {
   o["goal"] = to_string(result.options.goal);
   o["time_limit"] = result.options.time_limit;
   o["seed"] = result.options.seed;
+  o["clearance"] = result.options.clearance;
+  o["validity_margin"] = result.options.validity_margin;
+  o["check_period"] = result.options.check_period;
   out["options"] = o;
   const MachineInfo& m = result.machine;
   out["machine"] = {{"cpu_model", m.cpu_model},       {"logical_cores", m.logical_cores},
@@ -191,7 +195,8 @@ std::string mbm_markdown(const MbmResult& result) {
   out << "Machine: " << result.machine.cpu_model << ", one thread; baseline time limit "
       << result.options.time_limit << " s. Times are per problem (ms): hump's whole movement "
       << "(its NLPs, timing and dense check), a baseline's IK, planning, simplification and "
-      << "timing. Measures are medians over the successful runs.\n\n";
+      << "timing. Results checked on the true meshes every " << result.options.check_period * 1e3
+      << " ms. Measures are medians over the successful runs.\n\n";
   std::vector<std::string> scenes;
   for (const MbmRecord& r : result.records)
     if (std::find(scenes.begin(), scenes.end(), r.scene) == scenes.end()) scenes.push_back(r.scene);

@@ -39,6 +39,9 @@ struct BenchOptions {
   /// motion resolution that keeps every sphere within the margin between checks), not on FCL;
   /// their paths are still checked on the true geometry. Other movements: the true geometry.
   bool baselines_on_planner_model = false;
+  /// s, between the true-geometry checks of every result: hump's verify_plan and the
+  /// baselines' check_baseline_result.
+  double check_period = 1e-3;
 };
 
 /// A bad option: which (the BenchOptions field name: "trials", "planners", "time_limit",

@@ -42,6 +42,8 @@ struct MbmOptions {
   /// m, what every state a baseline accepts keeps on the true geometry (with the motion
   /// resolution that follows from it, docs/baselines.md).
   double validity_margin = 0.001;
+  /// s, between the true-geometry checks of every result (BenchOptions::check_period).
+  double check_period = 1e-3;
 };
 
 /// One problem planned by one planner.
