@@ -1,7 +1,8 @@
 // Forward kinematics of the robot a result describes (`model.frames`, docs/result-format.md):
 // the tree the planner evaluates, each frame a modified (Craig) D-H row on its parent,
 //   T(parent, f) = RotX(alpha) · TransX(a) · RotZ(theta_offset + coupling · q[joint]) · TransZ(d),
-// frame 0 the arm base at `model.base`. Plain arrays of doubles, no three.js, so that node's test
+// or, for a URDF robot's chain frame, T(parent, f) = origin · (a turn by coupling · q[joint]
+// about `axis`, or a shift along it when `prismatic`); frame 0 the arm base at `model.base`. Plain arrays of doubles, no three.js, so that node's test
 // runner checks it against the C++ palm positions. A pose is {R: 9 numbers row-major, p: 3}.
 
 /** The identity pose. */
@@ -65,6 +66,19 @@ export function dhTransform(row, theta) {
   };
 }
 
+/** A chain frame's motion: a turn by `value` about the unit `axis` (Rodrigues), or a shift. */
+export function jointMotion(axisVector, prismatic, value) {
+  const [x, y, z] = axisVector;
+  if (prismatic) return { R: [1, 0, 0, 0, 1, 0, 0, 0, 1], p: [value * x, value * y, value * z] };
+  const c = Math.cos(value), s = Math.sin(value), t = 1 - c;
+  return {
+    R: [t * x * x + c, t * x * y - s * z, t * x * z + s * y,
+        t * x * y + s * z, t * y * y + c, t * y * z - s * x,
+        t * x * z - s * y, t * y * z + s * x, t * z * z + c],
+    p: [0, 0, 0],
+  };
+}
+
 /** World poses of every frame of `model` at posture q (rad, `dof` values). */
 export function forwardKinematics(model, q) {
   const frames = model.frames;
@@ -72,6 +86,11 @@ export function forwardKinematics(model, q) {
   X[0] = poseFromJson(model.base);
   for (let f = 1; f < frames.length; ++f) {
     const fr = frames[f];
+    if (fr.origin) {
+      X[f] = compose(X[fr.parent], poseFromJson(fr.origin));
+      if (fr.joint >= 0) X[f] = compose(X[f], jointMotion(fr.axis, fr.prismatic, fr.coupling * q[fr.joint]));
+      continue;
+    }
     let theta = fr.theta_offset;
     if (fr.joint >= 0) theta += fr.coupling * q[fr.joint];
     X[f] = compose(X[fr.parent], dhTransform(fr, theta));
@@ -96,10 +115,15 @@ export function frameOriginVelocity(model, X, frame, qd) {
   for (let a = frame; a >= 0; a = model.frames[a].parent) {
     const fr = model.frames[a];
     if (fr.joint < 0) continue;
-    const z = axis(X[a], 2);
+    // A D-H joint turns about its frame's z; a chain joint about (or along) its axis.
+    const z = fr.origin ? [0, 1, 2].map((k) => X[a].R[3 * k] * fr.axis[0] + X[a].R[3 * k + 1] * fr.axis[1] + X[a].R[3 * k + 2] * fr.axis[2]) : axis(X[a], 2);
+    const w = fr.coupling * qd[fr.joint];
+    if (fr.prismatic) {
+      for (let k = 0; k < 3; ++k) v[k] += w * z[k];
+      continue;
+    }
     const o = X[a].p;
     const r = [p[0] - o[0], p[1] - o[1], p[2] - o[2]];
-    const w = fr.coupling * qd[fr.joint];
     v[0] += w * (z[1] * r[2] - z[2] * r[1]);
     v[1] += w * (z[2] * r[0] - z[0] * r[2]);
     v[2] += w * (z[0] * r[1] - z[1] * r[0]);

@@ -106,7 +106,14 @@ function checkModel(model, dof, c) {
   frames.forEach((f, i) => {
     const p = `model.frames[${i}]`;
     c.object(f, p);
-    for (const k of ['alpha', 'a', 'd', 'theta_offset', 'coupling']) c.number(f[k], `${p}.${k}`);
+    if (f.origin !== undefined) {  // a URDF robot's chain frame: origin, axis, prismatic
+      c.pose(f.origin, `${p}.origin`);
+      c.numbers(f.axis, `${p}.axis`, 3);
+      if (typeof f.prismatic !== 'boolean') c.fail(`${p}.prismatic`, describe(f.prismatic), 'true or false');
+      c.number(f.coupling, `${p}.coupling`);
+    } else {
+      for (const k of ['alpha', 'a', 'd', 'theta_offset', 'coupling']) c.number(f[k], `${p}.${k}`);
+    }
     c.int(f.parent, `${p}.parent`);
     if (i > 0 && (f.parent < 0 || f.parent >= i))
       c.fail(`${p}.parent`, describe(f.parent), `a frame before ${i}`);

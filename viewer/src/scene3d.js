@@ -67,7 +67,14 @@ class RobotRig {
     }));
     const pb = model.shapes.palm_box;
     this.palm = new THREE.Mesh(new THREE.BoxGeometry(...pb.size), material(ghost ? 0xe07b39 : 0x6d7f99, ghost));
+    this.palm.visible = Math.min(...pb.size) > 0;
     this.group.add(this.palm);
+    // A robot without capsules (from a URDF) is drawn as its collision spheres.
+    this.links = model.shapes.capsules.length > 0 ? [] : model.collision_spheres.map((s) => {
+      const mesh = new THREE.Mesh(new THREE.SphereGeometry(s.radius, 20, 12), arm);
+      this.group.add(mesh);
+      return { sphere: s, mesh };
+    });
     if (!ghost) {
       for (const b of model.shapes.body) {
         const mesh = new THREE.Mesh(new THREE.BoxGeometry(...b.size), material(0xb9b3a7));
@@ -86,6 +93,7 @@ class RobotRig {
     }
     const pb = this.model.shapes.palm_box;
     place(this.palm, compose(X[pb.frame], { R: identity().R, p: pb.center }));
+    for (const { sphere, mesh } of this.links) mesh.position.set(...sphereCenter(X, sphere));
     return X;
   }
 }
@@ -276,6 +284,8 @@ export class SceneView {
     }
     const pb = this.result.model.shapes.palm_box;
     add(transformPoint(this.X[pb.frame], pb.center), Math.max(...pb.size) / 2);
+    if (this.result.model.shapes.capsules.length === 0)
+      for (const s of this.result.model.collision_spheres) add(sphereCenter(this.X, s), s.radius);
     const clamp = (v, lo, hi) => Math.min(hi, Math.max(lo, v));
     x0 = clamp(x0, rect.left, rect.right); x1 = clamp(x1, rect.left, rect.right);
     y0 = clamp(y0, rect.top, rect.bottom); y1 = clamp(y1, rect.top, rect.bottom);

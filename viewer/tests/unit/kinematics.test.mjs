@@ -82,3 +82,46 @@ test('frame velocities match finite differences of the kinematics', { skip: skip
     }
   }
 });
+
+// A URDF robot's chain frames: origin · a turn about (or a shift along) the axis.
+const toJson = (X) => ({ position: X.p, rotation: [X.R.slice(0, 3), X.R.slice(3, 6), X.R.slice(6, 9)] });
+
+test('a chain frame about z with the D-H row as its origin is that D-H frame', () => {
+  const r = random(7);
+  for (let i = 0; i < 100; ++i) {
+    const rows = [0, 1, 2, 3].map(() => ({ alpha: r(-3, 3), a: r(-0.5, 0.5), d: r(-0.5, 0.5), theta_offset: r(-3, 3) }));
+    const base = { position: [0, 0, 0], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] };
+    const dh = { base, frames: [{ parent: -1, joint: -1 }, ...rows.map((row, k) => ({ ...row, parent: k, joint: k, coupling: 1 }))] };
+    // RotX(alpha)·TransX(a)·RotZ(theta_offset + q)·TransZ(d) = [RotX·TransX·RotZ(offset)·TransZ(d)]·RotZ(q).
+    const chain = { base, frames: [{ parent: -1, joint: -1 }, ...rows.map((row, k) => ({
+      origin: toJson(compose(dhTransform(row, row.theta_offset), trans(0, 0, 0))),
+      axis: [0, 0, 1], prismatic: false, parent: k, joint: k, coupling: 1,
+    }))] };
+    const q = [0, 1, 2, 3].map(() => r(-3, 3));
+    const A = forwardKinematics(dh, q), B = forwardKinematics(chain, q);
+    for (let f = 1; f < A.length; ++f) assert.ok(maxDiff(A[f], B[f]) < 1e-12, `frame ${f}`);
+  }
+});
+
+test('chain frame origin velocities match finite differences, prismatic joints too', () => {
+  const r = random(8);
+  const base = { position: [0.1, 0, 0.2], rotation: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] };
+  for (let i = 0; i < 100; ++i) {
+    const frames = [{ parent: -1, joint: -1 }];
+    for (let k = 0; k < 5; ++k) {
+      const a = [r(-1, 1), r(-1, 1), r(-1, 1)];
+      const n = Math.hypot(...a);
+      frames.push({
+        origin: toJson(compose(compose(rotX(r(-3, 3)), rotZ(r(-3, 3))), trans(r(-0.3, 0.3), r(-0.3, 0.3), r(-0.3, 0.3)))),
+        axis: a.map((v) => v / n), prismatic: k === 2, parent: k, joint: k, coupling: 1,
+      });
+    }
+    const model = { base, frames };
+    const q = frames.slice(1).map(() => r(-2, 2)), qd = q.map(() => r(-1, 1));
+    const h = 1e-6;
+    const plus = forwardKinematics(model, q.map((v, k) => v + h * qd[k]));
+    const minus = forwardKinematics(model, q.map((v, k) => v - h * qd[k]));
+    const v = frameOriginVelocity(model, forwardKinematics(model, q), 5, qd);
+    for (let k = 0; k < 3; ++k) assert.ok(Math.abs(v[k] - (plus[5].p[k] - minus[5].p[k]) / (2 * h)) < 1e-6);
+  }
+});
