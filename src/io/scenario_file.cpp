@@ -181,13 +181,7 @@ RobotModel read_urdf_section(const YamlNode& node, const std::string& base_dir) 
       spherized = existing_path(*s, base_dir, "spherized URDF");
   }
   if (spherized.empty()) return read_urdf_robot(o);
-  o.spheres = SphereSource::kNone;
-  RobotModel robot = read_urdf_robot(o);
-  UrdfRobotOptions so = o;
-  so.spheres = SphereSource::kUrdfSpheres;
-  so.urdf = spherized;
-  robot.shapes.spheres = read_urdf_robot(so).shapes.spheres;
-  return robot;
+  return read_urdf_robot_spherized(o, spherized);
 }
 
 RobotModel read_robot_section(const YamlNode& node, const std::string& base_dir) {

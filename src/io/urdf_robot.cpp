@@ -763,4 +763,24 @@ class Reader {
 
 RobotModel read_urdf_robot(const UrdfRobotOptions& options) { return Reader(options).read(); }
 
+RobotModel read_urdf_robot_spherized(UrdfRobotOptions options, const std::string& spherized) {
+  options.spheres = SphereSource::kNone;
+  RobotModel robot = read_urdf_robot(options);
+  UrdfRobotOptions s = options;
+  s.urdf = spherized;
+  s.spheres = SphereSource::kUrdfSpheres;
+  const RobotModel spheres = read_urdf_robot(s);
+  if (spheres.chain.size() != robot.chain.size())
+    throw InputError(spherized, 0, 0, "robot",
+                     "found " + std::to_string(spheres.chain.size()) + " links, expected the " +
+                         std::to_string(robot.chain.size()) + " of " + options.urdf);
+  for (std::size_t i = 0; i < robot.chain.size(); ++i)
+    if (spheres.chain[i].link != robot.chain[i].link)
+      throw InputError(spherized, 0, 0, "link",
+                       "found " + spheres.chain[i].link + ", expected " + robot.chain[i].link +
+                           " as in " + options.urdf);
+  robot.shapes.spheres = spheres.shapes.spheres;
+  return robot;
+}
+
 }  // namespace hump

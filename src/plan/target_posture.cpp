@@ -74,9 +74,8 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 // hand. Two spheres that overlap at the home posture are left out: sphere models of links a
 // joint or two apart often do (the UR5's wrist_2_link and its force sensor), where the true
 // shapes keep clear; verify checks those pairs on the true shapes.
-void add_self_pairs(const RobotModel& robot, ClearanceSet& set, int robot_spheres, int total,
-                    double clearance) {
-  const Kinematics kin(robot);
+void add_self_pairs(const RobotModel& robot, const Kinematics& kin, ClearanceSet& set,
+                    int robot_spheres, int total, double clearance) {
   KinematicsData home = kin.make_data();
   kin.forward(robot.home, home);
   const std::vector<CollisionSphere>& spheres = set.spheres();
@@ -181,7 +180,7 @@ ClearanceSet make_target_clearances(const RobotModel& robot, const Scene& scene,
     }
   }
   if (robot.is_chain()) {
-    add_self_pairs(robot, set, robot_spheres, total, settings.self_clearance);
+    add_self_pairs(robot, kin, set, robot_spheres, total, settings.self_clearance);
     return set;
   }
   // The hand, and what it holds, against the upper arm: the arm's own links that are not

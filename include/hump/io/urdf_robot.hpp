@@ -50,6 +50,11 @@ struct UrdfRobotOptions {
 /// InputError naming the file, and the line where the XML gives one.
 RobotModel read_urdf_robot(const UrdfRobotOptions& options);
 
+/// The robot of `options.urdf` (its true shapes for verify) with the planner's spheres of
+/// `spherized`, a spherized URDF of the same robot (options.spheres is ignored). An InputError
+/// names `spherized` when its links are not the URDF's.
+RobotModel read_urdf_robot_spherized(UrdfRobotOptions options, const std::string& spherized);
+
 /// Continuous joints get these limits (rad): two turns, so that a path can wrap once either way.
 inline constexpr double kContinuousJointLimit = 2.0 * 3.14159265358979323846;
 
