@@ -1,5 +1,5 @@
 // `hump mbm ROBOT_DIR [--planners hump,rrtconnect] [--out DIR] [--scenes a,b] [--problems 1-50]
-// [--goal joints|pose] [--time-limit S] [--spheres spherized|cover]`: every MotionBenchMaker
+// [--goal joints|pose] [--time-limit S] [--spheres spherized|grown|cover] [--grow-rounds N]`: every MotionBenchMaker
 // problem of a robot folder (URDF, SRDF, problems/<scene>_<robot>/) planned by every planner in
 // one process, written to DIR as mbm.json and mbm.md (docs/mbm.md). Progress on stderr, one line
 // per scene and planner. Exit 0 when the benchmark ran (planner failures are data), 2 for
@@ -31,6 +31,7 @@ struct MbmArgs {
   std::string problems;
   std::string goal = "joints";
   std::string spheres = "spherized";
+  int grow_rounds = 3;
   double time_limit = 5.0;
   double check_period = 1e-3;
 };
@@ -100,12 +101,15 @@ int run_mbm_command(const MbmArgs& args) {
     throw InputError("--check-period", 0, 0, "",
                      "found " + std::to_string(args.check_period) + ", expected seconds in [1e-5, 0.1]");
   o.check_period = args.check_period;
+  o.grow_rounds = args.grow_rounds;
   MbmSpheres spheres = MbmSpheres::kSpherized;
   if (args.spheres == "cover")
     spheres = MbmSpheres::kCover;
+  else if (args.spheres == "grown")
+    spheres = MbmSpheres::kGrown;
   else if (args.spheres != "spherized")
     throw InputError("--spheres", 0, 0, "",
-                     "found \"" + args.spheres + "\", expected spherized or cover");
+                     "found \"" + args.spheres + "\", expected spherized, grown or cover");
 
   const auto [first, last] = parse_range(args.problems);
   const RobotModel robot = read_mbm_robot(args.robot_dir, spheres);
@@ -171,8 +175,14 @@ Command add_mbm_command(CLI::App& root) {
                   "Seconds between the true-geometry checks of every result (verify's sample period)")
       ->capture_default_str();
   sub->add_option("--spheres", args->spheres,
-                  "The planner's spheres: spherized (ROBOT_spherized.urdf) or cover (of the meshes)")
+                  "The planner's spheres: spherized (ROBOT_spherized.urdf), grown (those, grown to hold "
+                  "the meshes) or cover (of the meshes)")
       ->capture_default_str();
+  sub->add_option("--grow-rounds", args->grow_rounds,
+                  "hump re-plans a result that collides on the meshes with the colliding links' "
+                  "spheres grown to hold them, at most this often (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 20));
   return {sub, [args] { return run_mbm_command(*args); }};
 }
 

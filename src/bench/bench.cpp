@@ -83,8 +83,18 @@ RunCheck hump_check(const VerifyReport& report, size_t movement) {
   c.clean = lines.empty();
   c.violations = static_cast<int>(lines.size());
   if (!lines.empty()) c.first_violation = lines.front();
+  const auto add_part = [&](const std::string& part) {
+    if (!part.empty() && std::find(c.colliding_parts.begin(), c.colliding_parts.end(), part) ==
+                             c.colliding_parts.end())
+      c.colliding_parts.push_back(part);
+  };
   for (const PhaseReport& p : report.movements[movement].phases)
-    for (const ObstacleDistance& d : p.distances) c.min_distance = std::min(c.min_distance, d.distance);
+    for (const ObstacleDistance& d : p.distances) {
+      c.min_distance = std::min(c.min_distance, d.distance);
+      if (!d.violation) continue;
+      add_part(d.part);
+      if (d.obstacle == "self") add_part(d.other);
+    }
   return c;
 }
 

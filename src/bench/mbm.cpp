@@ -11,6 +11,7 @@
 
 #include "hump/io/input_error.hpp"
 #include "hump/robot/kinematics.hpp"
+#include "hump/robot/sphere_cover.hpp"
 
 namespace hump {
 
@@ -47,6 +48,16 @@ Eigen::VectorXd posture_from(const RobotModel& robot, const MbmJointValues& valu
     q[i] = std::clamp(q[i], robot.q_min[i], robot.q_max[i]);
   }
   return q;
+}
+
+// The pieces and budget of grow_spheres_to_cover when a link collides (its defaults).
+constexpr double kGrowPieceEdge = 0.005;
+constexpr int kGrowBudget = 8;
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
 }
 
 double median_of(std::vector<double> v) { return compute_stats(std::move(v)).median; }
@@ -112,34 +123,88 @@ MbmResult run_mbm(const RobotModel& robot, const std::vector<MbmProblemFiles>& p
   bench.verify_exact_below = 0.01;  // the verdict only: meshes are slow to measure exactly
   bench.baselines_on_planner_model = true;  // the same spheres as hump: a race on one model
   bench.check_period = options.check_period;
+  // One planner's record of one problem from its bench run.
+  const auto record_of = [](const MbmProblemFiles& files, const BenchRun& run) {
+    MbmRecord r;
+    r.scene = files.scene;
+    r.problem = files.number;
+    r.planner = run.planner;
+    r.success = run.ok;
+    r.time_ms = run.solve_ms;
+    r.failure = run.failure;
+    if (run.measures) {
+      r.njs = run.measures->njs;
+      r.nmu = run.measures->nmu;
+      r.sparc = run.measures->sparc;
+      r.duration = run.measures->duration;
+      r.joint_path = run.measures->joint_path;
+    }
+    if (run.check) {
+      r.clean = run.check->clean;
+      if (!r.clean) r.failure = run.check->first_violation;
+    }
+    return r;
+  };
   for (const MbmProblemFiles& files : problems) {
     const Problem problem = make_mbm_problem(robot, read_mbm_scene(files.scene_file),
                                              read_mbm_request(files.request_file), options.goal,
                                              files.request_file, options.clearance);
     if (const auto error = find_bench_option_error(problem, bench))
       throw std::invalid_argument("hump mbm: " + error->option + ": " + error->message);
-    const BenchResult b = run_bench(problem, bench);
-    std::vector<MbmRecord> records;
-    for (const BenchRun& run : b.runs) {
-      MbmRecord r;
-      r.scene = files.scene;
-      r.problem = files.number;
-      r.planner = run.planner;
-      r.success = run.ok;
-      r.time_ms = run.solve_ms;
-      r.failure = run.failure;
-      if (run.measures) {
-        r.njs = run.measures->njs;
-        r.nmu = run.measures->nmu;
-        r.sparc = run.measures->sparc;
-        r.duration = run.measures->duration;
-        r.joint_path = run.measures->joint_path;
+    std::vector<MbmRecord> records(options.planners.size());
+    BenchOptions baselines = bench;
+    baselines.planners.clear();
+    for (std::size_t k = 0; k < options.planners.size(); ++k) {
+      const std::string& planner = options.planners[k];
+      if (planner.rfind("hump", 0) != 0) {
+        baselines.planners.push_back(planner);
+        continue;
       }
-      if (run.check) {
-        r.clean = run.check->clean;
-        if (!r.clean) r.failure = run.check->first_violation;
+      // hump: plan, check on the meshes, and on a collision plan again with the colliding
+      // links' spheres grown to hold them, until clean or nothing is left to grow.
+      BenchOptions one = bench;
+      one.planners = {planner};
+      Problem attempt = problem;
+      std::vector<std::string> grown;
+      double total_ms = 0.0;
+      for (int round = 0;; ++round) {
+        const BenchRun run = run_bench(attempt, one).runs.at(0);
+        total_ms += run.solve_ms;
+        MbmRecord r = record_of(files, run);
+        r.time_ms = total_ms;
+        r.rounds = round + 1;
+        r.grown = grown;
+        std::vector<std::string> more;
+        if (run.ok && run.check && !run.check->clean)
+          for (const std::string& part : run.check->colliding_parts)
+            if (std::find(grown.begin(), grown.end(), part) == grown.end() &&
+                std::any_of(problem.robot.shapes.geometry.begin(), problem.robot.shapes.geometry.end(),
+                            [&](const LinkGeometry& g) { return g.link == part; }))
+              more.push_back(part);
+        if (r.success && !r.clean && (more.empty() || round >= options.grow_rounds)) {
+          // Not handed out: a result that collides on the meshes is no success.
+          r.success = false;
+          r.failure = "collides on the meshes" +
+                      (grown.empty() ? std::string() : " with the spheres of " + join_names(grown) + " grown") +
+                      ": " + run.check->first_violation;
+        }
+        records[k] = r;
+        if (run.ok && !r.clean && !more.empty() && round < options.grow_rounds) {
+          grown.insert(grown.end(), more.begin(), more.end());
+          attempt.robot = problem.robot;
+          grow_spheres_to_cover(attempt.robot, kGrowPieceEdge, kGrowBudget, grown);
+          continue;
+        }
+        break;
       }
-      records.push_back(r);
+    }
+    if (!baselines.planners.empty()) {
+      const BenchResult b = run_bench(problem, baselines);
+      for (const BenchRun& run : b.runs) {
+        const auto k = static_cast<std::size_t>(
+            std::find(options.planners.begin(), options.planners.end(), run.planner) - options.planners.begin());
+        records.at(k) = record_of(files, run);
+      }
     }
     if (progress) progress(files, records);
     result.records.insert(result.records.end(), records.begin(), records.end());
@@ -160,6 +225,7 @@ std::string mbm_json(const MbmResult& result) {
   o["clearance"] = result.options.clearance;
   o["validity_margin"] = result.options.validity_margin;
   o["check_period"] = result.options.check_period;
+  o["grow_rounds"] = result.options.grow_rounds;
   out["options"] = o;
   const MachineInfo& m = result.machine;
   out["machine"] = {{"cpu_model", m.cpu_model},       {"logical_cores", m.logical_cores},
@@ -182,6 +248,8 @@ std::string mbm_json(const MbmResult& result) {
     j["duration"] = number(r.duration);
     j["joint_path"] = number(r.joint_path);
     j["failure"] = r.failure.empty() ? Json(nullptr) : Json(r.failure);
+    j["rounds"] = r.rounds;
+    j["grown"] = r.grown;
     records.push_back(j);
   }
   out["records"] = records;

@@ -31,6 +31,7 @@ RobotModel read_mbm_robot(const std::string& robot_dir, MbmSpheres spheres,
     o.spheres = SphereSource::kCover;
     return read_urdf_robot(o);
   }
+  o.grow_spheres = spheres == MbmSpheres::kGrown;
   return read_urdf_robot_spherized(o, need(name + "_spherized.urdf"));
 }
 

@@ -780,6 +780,7 @@ RobotModel read_urdf_robot_spherized(UrdfRobotOptions options, const std::string
                        "found " + spheres.chain[i].link + ", expected " + robot.chain[i].link +
                            " as in " + options.urdf);
   robot.shapes.spheres = spheres.shapes.spheres;
+  if (options.grow_spheres) grow_spheres_to_cover(robot);
   return robot;
 }
 

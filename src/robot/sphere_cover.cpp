@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -17,6 +18,7 @@ using Triangle = std::array<Vec3, 3>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Most pieces the splitting of large triangles may make (memory and time bound).
 constexpr std::size_t kMaxPieces = 400000;
+constexpr std::size_t kNoSphere = static_cast<std::size_t>(-1);
 
 double triangle_area(const Triangle& t) { return 0.5 * (t[1] - t[0]).cross(t[2] - t[0]).norm(); }
 
@@ -314,6 +316,228 @@ std::vector<CoverSphere> cover_shapes(const std::vector<const LinkGeometry*>& sh
     std::vector<CoverSphere> c = cover_geometry(*shapes[i], share[i]);
     out.insert(out.end(), c.begin(), c.end());
   }
+  return out;
+}
+
+}  // namespace hump
+
+namespace hump {
+
+namespace {
+
+// The surface of one shape in its link frame as triangles (corners), and any sphere pieces
+// (centre, radius) that stand for a part of it.
+void surface_pieces(const LinkGeometry& g, std::vector<Triangle>& triangles,
+                    std::vector<CoverSphere>& balls) {
+  const auto add = [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    triangles.push_back({g.X_FG * a, g.X_FG * b, g.X_FG * c});
+  };
+  switch (g.kind) {
+    case LinkGeometry::Kind::kMesh:
+      for (const Eigen::Vector3i& t : g.mesh.triangles)
+        add(g.mesh.vertices[static_cast<std::size_t>(t[0])],
+            g.mesh.vertices[static_cast<std::size_t>(t[1])],
+            g.mesh.vertices[static_cast<std::size_t>(t[2])]);
+      break;
+    case LinkGeometry::Kind::kBox: {
+      const Vec3 h = 0.5 * g.size;
+      const auto corner = [&](int i) {
+        return Vec3((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(), (i & 4) ? h.z() : -h.z());
+      };
+      // Each face as two triangles: the corners whose bit `axis` is `side`.
+      for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side) {
+          std::vector<Vec3> face;
+          for (int i = 0; i < 8; ++i)
+            if (((i >> axis) & 1) == side) face.push_back(corner(i));
+          add(face[0], face[1], face[3]);
+          add(face[0], face[3], face[2]);
+        }
+      break;
+    }
+    case LinkGeometry::Kind::kCylinder: {
+      // The prism circumscribing the cylinder holds it: its polygon's edges touch the circle.
+      constexpr int kSides = 32;
+      const double r = g.size.x() / std::cos(std::numbers::pi / kSides), z = 0.5 * g.size.y();
+      for (int i = 0; i < kSides; ++i) {
+        const double a0 = 2.0 * std::numbers::pi * i / kSides, a1 = 2.0 * std::numbers::pi * (i + 1) / kSides;
+        const Vec3 p0(r * std::cos(a0), r * std::sin(a0), 0.0), p1(r * std::cos(a1), r * std::sin(a1), 0.0);
+        const Vec3 up(0.0, 0.0, z);
+        add(p0 - up, p1 - up, p1 + up);
+        add(p0 - up, p1 + up, p0 + up);
+        add(-up, p1 - up, p0 - up);
+        add(up, p0 + up, p1 + up);
+      }
+      break;
+    }
+    case LinkGeometry::Kind::kSphere:
+      balls.push_back({g.X_FG.translation(), g.size.x()});
+      break;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// A sphere that stays put relative to a frame, with its centre in that frame's coordinates.
+struct FixedSphere {
+  std::size_t sphere;
+  Vec3 center;
+};
+
+// The frames joined to `frame` by fixed joints, each with its transform into `frame`.
+std::vector<std::pair<int, Eigen::Isometry3d>> rigid_group(const RobotModel& robot, int frame) {
+  std::vector<std::pair<int, Eigen::Isometry3d>> group{{frame, Eigen::Isometry3d::Identity()}};
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    const auto [f, X_ff] = group[k];
+    const auto seen = [&](int g) {
+      return std::any_of(group.begin(), group.end(), [&](const auto& e) { return e.first == g; });
+    };
+    for (std::size_t i = 0; i < robot.chain.size(); ++i) {
+      const ChainFrame& c = robot.chain[i];
+      if (c.type != JointType::kFixed) continue;
+      const int child = static_cast<int>(i) + 1, parent = c.parent + 1;
+      if (parent == f && !seen(child)) group.emplace_back(child, X_ff * c.origin);
+      if (child == f && !seen(parent)) group.emplace_back(parent, X_ff * c.origin.inverse());
+    }
+  }
+  return group;
+}
+
+// Every sphere fixed relative to `frame`: those of its rigid group, and those of a group one
+// revolute joint away whose centre lies on that joint's axis (a rotation about an axis moves
+// none of its points).
+std::vector<FixedSphere> fixed_spheres(const RobotModel& robot, int frame) {
+  constexpr double kOnAxis = 1e-9;  // m
+  std::vector<FixedSphere> out;
+  const auto group = rigid_group(robot, frame);
+  const auto add_group = [&](const std::vector<std::pair<int, Eigen::Isometry3d>>& g,
+                             const Eigen::Isometry3d& X_to, const auto& keep) {
+    for (const auto& [f, X_gf] : g)
+      for (std::size_t s = 0; s < robot.shapes.spheres.size(); ++s) {
+        const LinkSphere& sp = robot.shapes.spheres[s];
+        if (sp.frame != f) continue;
+        const Vec3 c = X_gf * sp.center_F;
+        if (keep(c)) out.push_back({s, X_to * c});
+      }
+  };
+  add_group(group, Eigen::Isometry3d::Identity(), [](const Vec3&) { return true; });
+  for (const auto& [g, X_fg] : group)
+    for (std::size_t i = 0; i < robot.chain.size(); ++i) {
+      const ChainFrame& c = robot.chain[i];
+      if (c.type != JointType::kRevolute) continue;
+      const int child = static_cast<int>(i) + 1, parent = c.parent + 1;
+      const auto on_axis = [&](const Vec3& p) { return (p - p.dot(c.axis) * c.axis).norm() <= kOnAxis; };
+      if (parent == g)  // the child's spheres on the axis, seen from the parent at any angle
+        add_group(rigid_group(robot, child), X_fg * c.origin, on_axis);
+      if (child == g)  // the parent's spheres whose place in the child's frame is on the axis
+        add_group(rigid_group(robot, parent), X_fg * c.origin.inverse(),
+                  [&](const Vec3& p) { return on_axis(c.origin.inverse() * p); });
+    }
+  return out;
+}
+
+}  // namespace
+
+std::vector<SphereGrowth> grow_spheres_to_cover(RobotModel& robot, double piece_edge, int budget,
+                                                const std::vector<std::string>& only) {
+  if (!(piece_edge > 0.0)) throw std::invalid_argument("grow_spheres_to_cover: piece_edge must be > 0");
+  LinkShapes& shapes = robot.shapes;
+  std::vector<std::string> links;
+  for (const LinkGeometry& g : shapes.geometry)
+    if (std::find(links.begin(), links.end(), g.link) == links.end() &&
+        (only.empty() || std::find(only.begin(), only.end(), g.link) != only.end()))
+      links.push_back(g.link);
+  std::vector<SphereGrowth> out;
+  // A link without spheres of its own gets a cover first: its neighbours' may not hold it.
+  for (const std::string& link : links) {
+    SphereGrowth growth;
+    growth.link = link;
+    std::vector<const LinkGeometry*> mine;
+    for (const LinkGeometry& g : shapes.geometry)
+      if (g.link == link) mine.push_back(&g);
+    growth.covered = std::none_of(shapes.spheres.begin(), shapes.spheres.end(),
+                                  [&](const LinkSphere& s) { return s.link == link; });
+    if (growth.covered)
+      for (const CoverSphere& c : cover_shapes(mine, budget))
+        shapes.spheres.push_back({link, mine.front()->frame, c.center, c.radius});
+    out.push_back(growth);
+  }
+  // The pieces of every link, each with the spheres that may hold it (centres in its frame).
+  struct Link {
+    std::vector<Triangle> triangles;
+    std::vector<CoverSphere> balls;
+    std::vector<FixedSphere> spheres;
+  };
+  std::vector<Link> parts(links.size());
+  for (std::size_t l = 0; l < links.size(); ++l) {
+    int frame = -1;
+    for (const LinkGeometry& g : shapes.geometry)
+      if (g.link == links[l]) {
+        surface_pieces(g, parts[l].triangles, parts[l].balls);
+        frame = g.frame;
+      }
+    parts[l].triangles = split_triangles(std::move(parts[l].triangles), piece_edge);
+    parts[l].spheres = fixed_spheres(robot, frame);
+  }
+  const auto need = [&](const Link& link, std::size_t piece, const FixedSphere& f) {
+    double reach = 0.0;
+    if (piece < link.triangles.size()) {
+      for (const Vec3& v : link.triangles[piece]) reach = std::max(reach, (v - f.center).norm());
+    } else {
+      const CoverSphere& b = link.balls[piece - link.triangles.size()];
+      reach = (b.center - f.center).norm() + b.radius;
+    }
+    return reach - shapes.spheres[f.sphere].radius;
+  };
+  // Each piece's least growth (at its nearest sphere). The neediest pieces grow their spheres
+  // first; a piece a sphere grown so far already holds costs nothing.
+  struct Piece {
+    double least;
+    std::size_t link, piece, owner;
+  };
+  std::vector<Piece> order;
+  for (std::size_t l = 0; l < parts.size(); ++l) {
+    const Link& link = parts[l];
+    for (std::size_t p = 0; p < link.triangles.size() + link.balls.size(); ++p) {
+      Piece best{kInf, l, p, 0};
+      for (const FixedSphere& f : link.spheres)
+        if (const double n = need(link, p, f); n < best.least) best.least = n, best.owner = f.sphere;
+      if (best.least > 0.0) order.push_back(best);
+    }
+  }
+  std::sort(order.begin(), order.end(), [](const Piece& a, const Piece& b) { return a.least > b.least; });
+  std::vector<double> settled(shapes.spheres.size(), 0.0);
+  const auto held_by = [&](const Piece& p, std::size_t skip) {
+    for (const FixedSphere& f : parts[p.link].spheres)
+      if (f.sphere != skip && need(parts[p.link], p.piece, f) <= settled[f.sphere]) return true;
+    return false;
+  };
+  for (const Piece& p : order)
+    if (!held_by(p, kNoSphere)) settled[p.owner] = std::max(settled[p.owner], p.least);
+  // Trim: each sphere in turn shrinks to what the pieces no other sphere holds need of it.
+  for (std::size_t s = 0; s < settled.size(); ++s) {
+    if (settled[s] <= 0.0) continue;
+    double keep = 0.0;
+    for (const Piece& p : order)
+      for (const FixedSphere& f : parts[p.link].spheres)
+        if (f.sphere == s) {
+          const double n = need(parts[p.link], p.piece, f);
+          if (n <= settled[s] && !held_by(p, s)) keep = std::max(keep, n);
+        }
+    settled[s] = keep;
+  }
+  for (std::size_t s = 0; s < settled.size(); ++s) {
+    if (settled[s] <= 0.0) continue;
+    // Rounding allowance: the needs are differences of rounded norms.
+    shapes.spheres[s].radius += settled[s] * (1.0 + 1e-9) + 1e-12;
+    for (SphereGrowth& g : out)
+      if (g.link == shapes.spheres[s].link) g.largest = std::max(g.largest, settled[s]);
+  }
+  for (SphereGrowth& g : out)
+    g.spheres = static_cast<int>(std::count_if(shapes.spheres.begin(), shapes.spheres.end(),
+                                               [&](const LinkSphere& s) { return s.link == g.link; }));
   return out;
 }
 

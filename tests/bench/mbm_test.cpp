@@ -112,6 +112,42 @@ TEST(MbmRun, EveryRecordIsComplete) {
   EXPECT_NE(mbm_json(r).find("\"schema\": \"hump.mbm/1\""), std::string::npos);
 }
 
+// The spherized URDF's spheres leave parts of the Panda's hand outside: on bookshelf_small 8 and
+// 30 hump's plan on them grazes a shelf on the meshes (0.2 and 2.1 mm). Such a result is never
+// a success; re-planned with the colliding links' spheres grown, a success is clean.
+TEST(MbmRun, HumpHandsOutNoResultThatCollidesOnTheMeshes) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/panda");
+  std::vector<MbmProblemFiles> problems;
+  for (int number : {8, 30})
+    problems.push_back(list_mbm_problems(dir + "/panda", {"bookshelf_small"}, number, number).at(0));
+  MbmOptions o;
+  o.planners = {"hump"};
+  o.check_period = 0.005;
+  o.grow_rounds = 0;
+  const MbmResult once = run_mbm(robot, problems, o);
+  ASSERT_EQ(once.records.size(), 2u);
+  for (const MbmRecord& r : once.records) {
+    EXPECT_FALSE(r.success) << r.problem;
+    EXPECT_FALSE(r.clean) << r.problem;
+    EXPECT_NE(r.failure.find("collides on the meshes"), std::string::npos) << r.failure;
+    EXPECT_EQ(r.rounds, 1);
+  }
+  o.grow_rounds = 3;
+  const MbmResult grown = run_mbm(robot, problems, o);
+  ASSERT_EQ(grown.records.size(), 2u);
+  for (const MbmRecord& r : grown.records) {
+    EXPECT_GE(r.rounds, 2) << r.problem;
+    ASSERT_FALSE(r.grown.empty()) << r.problem;
+    EXPECT_EQ(r.grown.front(), "panda_hand") << r.problem;
+    if (r.success) EXPECT_TRUE(r.clean) << r.problem << ": " << r.failure;
+    else EXPECT_FALSE(r.failure.empty());
+  }
+  const std::string json = mbm_json(grown);
+  EXPECT_NE(json.find("\"rounds\": "), std::string::npos);
+  EXPECT_NE(json.find("\"panda_hand\""), std::string::npos);
+}
+
 }  // namespace
 }  // namespace hump
 

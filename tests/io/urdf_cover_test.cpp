@@ -11,6 +11,7 @@
 
 #include "../support/property_env.hpp"
 #include "hump/io/urdf_robot.hpp"
+#include "hump/robot/kinematics.hpp"
 #include "hump/robot/sphere_cover.hpp"
 
 namespace hump {
@@ -196,6 +197,133 @@ void check_mbm(const std::string& robot) {
     check_robot_cover(m, budget, hump::test::property_cases(40), 5);
   }
 }
+
+// Approximate spheres grown to hold the shapes: random spheres around random triangle soups and
+// boxes; every sampled point inside, and no sphere grown more than it must (shrunk by 0.1 mm,
+// some corner of the link's surface is outside every sphere).
+TEST(SphereGrowth, GrownSpheresHoldTheShapesAndNoMore) {
+  std::mt19937 rng(hump::test::property_seed() + 2);
+  std::normal_distribution<double> n(0.0, 0.05);
+  const int cases = hump::test::property_cases(100);
+  for (int c = 0; c < cases; ++c) {
+    RobotModel robot;
+    LinkShapes& shapes = robot.shapes;
+    LinkGeometry mesh;
+    mesh.link = "a";
+    mesh.kind = LinkGeometry::Kind::kMesh;
+    const int count = std::uniform_int_distribution<int>(1, 30)(rng);
+    for (int k = 0; k < count; ++k) {
+      for (int j = 0; j < 3; ++j) mesh.mesh.vertices.emplace_back(n(rng), n(rng), n(rng));
+      mesh.mesh.triangles.emplace_back(3 * k, 3 * k + 1, 3 * k + 2);
+    }
+    LinkGeometry box;
+    box.link = "a";
+    box.kind = LinkGeometry::Kind::kBox;
+    box.size = {0.02 + std::abs(n(rng)), 0.02 + std::abs(n(rng)), 0.02 + std::abs(n(rng))};
+    box.X_FG.translation() = Eigen::Vector3d(n(rng), n(rng), n(rng));
+    shapes.geometry = {mesh, box};
+    const int spheres = std::uniform_int_distribution<int>(1, 6)(rng);
+    for (int k = 0; k < spheres; ++k)
+      shapes.spheres.push_back({"a", 0, Eigen::Vector3d(n(rng), n(rng), n(rng)), 0.01 + std::abs(n(rng))});
+    const std::vector<LinkSphere> before = shapes.spheres;
+    const std::vector<SphereGrowth> growth = grow_spheres_to_cover(robot, 0.01);
+    ASSERT_EQ(growth.size(), 1u);
+    std::vector<CoverSphere> grown;
+    for (const LinkSphere& s : shapes.spheres) grown.push_back({s.center_F, s.radius});
+    double worst = -1.0;
+    const auto check = [&](const Eigen::Vector3d& p) { worst = std::max(worst, outside(grown, p)); };
+    sample_triangles(mesh.mesh.vertices, mesh.mesh.triangles, 30, rng, check);
+    for (int k = 0; k < 2000; ++k) check(box.X_FG * primitive_point(box, rng, true));
+    ASSERT_LE(worst, kTol) << "case " << c;
+    // No more than needed: no sphere grows more than the deepest point outside the original
+    // spheres (sampled, so 1 mm of allowance) plus one piece's edge; and the grown spheres all
+    // shrunk by 2 mm leave some point out.
+    std::vector<CoverSphere> original, shrunk;
+    for (const LinkSphere& s : before) original.push_back({s.center_F, s.radius});
+    for (const CoverSphere& g : grown) shrunk.push_back({g.center, g.radius - 2e-3});
+    double deepest = 0.0, out = -1.0;
+    const auto probe = [&](const Eigen::Vector3d& p) {
+      deepest = std::max(deepest, outside(original, p));
+      out = std::max(out, outside(shrunk, p));
+    };
+    sample_triangles(mesh.mesh.vertices, mesh.mesh.triangles, 100, rng, probe);
+    for (int k = 0; k < 20000; ++k) probe(box.X_FG * primitive_point(box, rng, true));
+    for (std::size_t i = 0; i < grown.size(); ++i) {
+      ASSERT_GE(grown[i].radius, before[i].radius) << "case " << c;
+      EXPECT_LE(grown[i].radius - before[i].radius, deepest + 0.01 + 1e-3) << "case " << c << " sphere " << i;
+    }
+    if (deepest > 2e-3) EXPECT_GT(out, 0.0) << "case " << c << ": shrunk by 2 mm, still a cover";
+  }
+}
+
+TEST(SphereGrowth, ALinkWithoutSpheresGetsACover) {
+  RobotModel robot;
+  LinkShapes& shapes = robot.shapes;
+  LinkGeometry box;
+  box.link = "b";
+  box.kind = LinkGeometry::Kind::kBox;
+  box.size = {0.1, 0.2, 0.3};
+  shapes.geometry = {box};
+  const std::vector<SphereGrowth> growth = grow_spheres_to_cover(robot, 0.01, 5);
+  ASSERT_EQ(growth.size(), 1u);
+  EXPECT_TRUE(growth[0].covered);
+  EXPECT_EQ(growth[0].spheres, static_cast<int>(shapes.spheres.size()));
+  EXPECT_LE(shapes.spheres.size(), 5u);
+  EXPECT_THROW(grow_spheres_to_cover(robot, 0.0), std::invalid_argument);
+}
+
+// The spherized URDFs' spheres leave parts of the meshes outside; grown, they hold them all.
+void check_mbm_grown(const std::string& robot) {
+  UrdfRobotOptions o;
+  o.urdf = mbm_dir() + "/" + robot + "/" + robot + ".urdf";
+  o.srdf = mbm_dir() + "/" + robot + "/" + robot + ".srdf";
+  if (!fs::is_regular_file(o.urdf))
+    GTEST_SKIP() << "no MotionBenchMaker " << robot << " in " << mbm_dir()
+                 << " (set HUMP_MBM_DIR; the files are VAMP's repository, resources/" << robot << "/)";
+  o.grow_spheres = false;
+  const RobotModel raw = read_urdf_robot_spherized(o, mbm_dir() + "/" + robot + "/" + robot + "_spherized.urdf");
+  RobotModel grown = raw;
+  const std::vector<SphereGrowth> growth = grow_spheres_to_cover(grown);
+  double largest = 0.0;
+  for (const SphereGrowth& g : growth) {
+    std::cout << robot << " " << g.link << ": " << g.spheres << " spheres, grew up to "
+              << g.largest * 1000 << " mm" << (g.covered ? " (covered: it had none)" : "") << "\n";
+    largest = std::max(largest, g.largest);
+  }
+  EXPECT_GT(largest, 0.0) << "the spherized spheres already hold every mesh";
+  // At random postures, every sampled point of every link's surface lies in some sphere of
+  // the robot (a neighbour's sphere on a joint axis holds a joint's housing at every angle).
+  const Kinematics kin(grown);
+  KinematicsData data = kin.make_data();
+  std::mt19937 rng(hump::test::property_seed() + 7);
+  const int postures = hump::test::property_cases(10);
+  for (int k = 0; k < postures; ++k) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(grown.dof());
+    for (int j = 0; j < grown.arm_dof(); ++j)
+      q[j] = std::uniform_real_distribution<double>(grown.q_min[j], grown.q_max[j])(rng);
+    kin.forward(q, data);
+    std::vector<CoverSphere> world;
+    for (const LinkSphere& s : grown.shapes.spheres)
+      world.push_back({data.X_WF[static_cast<std::size_t>(s.frame)] * s.center_F, s.radius});
+    for (const LinkGeometry& g : grown.shapes.geometry) {
+      const Eigen::Isometry3d& X_WF = data.X_WF[static_cast<std::size_t>(g.frame)];
+      std::vector<Eigen::Vector3d> v;
+      for (const Eigen::Vector3d& p : g.mesh.vertices) v.push_back(X_WF * (g.X_FG * p));
+      double worst = -1.0;
+      sample_triangles(v, g.mesh.triangles, 2, rng,
+                       [&](const Eigen::Vector3d& p) { worst = std::max(worst, outside(world, p)); });
+      ASSERT_LE(worst, kTol) << g.link << " at posture " << k;
+    }
+  }
+  o.grow_spheres = true;
+  const RobotModel read = read_urdf_robot_spherized(o, mbm_dir() + "/" + robot + "/" + robot + "_spherized.urdf");
+  ASSERT_EQ(read.shapes.spheres.size(), grown.shapes.spheres.size());
+  for (std::size_t i = 0; i < read.shapes.spheres.size(); ++i)
+    EXPECT_EQ(read.shapes.spheres[i].radius, grown.shapes.spheres[i].radius) << i;
+}
+
+TEST(SphereGrowth, PandaSpherizedSpheresGrownHoldTheMeshes) { check_mbm_grown("panda"); }
+TEST(SphereGrowth, Ur5SpherizedSpheresGrownHoldTheMeshes) { check_mbm_grown("ur5"); }
 
 TEST(SphereCover, PandaMeshesAreCovered) { check_mbm("panda"); }
 TEST(SphereCover, Ur5MeshesAreCovered) { check_mbm("ur5"); }

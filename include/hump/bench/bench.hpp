@@ -87,6 +87,8 @@ struct RunCheck {
   int violations = 0;
   std::string first_violation;  ///< empty when clean
   double min_distance = std::numeric_limits<double>::infinity();  ///< m, robot to anything
+  /// The robot's parts (links; for a self collision both) in a collision, in report order.
+  std::vector<std::string> colliding_parts;
 };
 
 /// One movement planned once by one planner.

@@ -44,6 +44,10 @@ struct MbmOptions {
   double validity_margin = 0.001;
   /// s, between the true-geometry checks of every result (BenchOptions::check_period).
   double check_period = 1e-3;
+  /// hump's results are checked on the meshes; one that collides is planned again with the
+  /// colliding links' spheres grown to hold their meshes (grow_spheres_to_cover), at most this
+  /// many times. A result still colliding then is a failure: hump claims no unchecked success.
+  int grow_rounds = 3;
 };
 
 /// One problem planned by one planner.
@@ -60,6 +64,10 @@ struct MbmRecord {
   double duration = std::numeric_limits<double>::quiet_NaN();    ///< s
   double joint_path = std::numeric_limits<double>::quiet_NaN();  ///< rad
   std::string failure;  ///< why not, when !success; the first violation when not clean
+  /// hump: the plans it took (1 + the re-plans with grown spheres), and the links whose
+  /// spheres were grown, in order; baselines: 1 and none.
+  int rounds = 1;
+  std::vector<std::string> grown;
 };
 
 struct MbmResult {

@@ -78,9 +78,9 @@ std::string mbm_data_dir();
 /// hump at it.
 extern const char* const kMbmDataMissing;
 
-/// The planner's spheres of a MotionBenchMaker robot: its spherized URDF's, or a cover of its
-/// collision meshes.
-enum class MbmSpheres { kSpherized, kCover };
+/// The planner's spheres of a MotionBenchMaker robot: its spherized URDF's (approximate), those
+/// grown to hold the collision meshes (grow_spheres_to_cover), or a cover of the meshes.
+enum class MbmSpheres { kSpherized, kGrown, kCover };
 
 /// The robot of a MotionBenchMaker folder `robot_dir` named R: R.urdf (links, joints, collision
 /// meshes for verify), R.srdf (the first group with a chain, named states, disabled pairs) and,

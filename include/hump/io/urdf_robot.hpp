@@ -33,6 +33,10 @@ struct UrdfRobotOptions {
   SphereSource spheres = SphereSource::kCover;
   /// kCover: most spheres per link (all its collision shapes together), at least 1.
   int sphere_budget = 32;
+  /// read_urdf_robot_spherized: grow the spherized URDF's spheres until they hold every point
+  /// of the true shapes (grow_spheres_to_cover: a spherized URDF approximates; grown, the
+  /// planner's check is conservative, and coarse). false: its spheres as they are.
+  bool grow_spheres = false;
   /// Finger separation (m); unset: the gap between the fingers' geometry (docs/robot-urdf.md).
   std::optional<double> gripper_width;
   /// rad/s (m/s for a prismatic joint), where the URDF gives no velocity limit (> 0).
@@ -51,8 +55,9 @@ struct UrdfRobotOptions {
 RobotModel read_urdf_robot(const UrdfRobotOptions& options);
 
 /// The robot of `options.urdf` (its true shapes for verify) with the planner's spheres of
-/// `spherized`, a spherized URDF of the same robot (options.spheres is ignored). An InputError
-/// names `spherized` when its links are not the URDF's.
+/// `spherized`, a spherized URDF of the same robot (options.spheres is ignored), grown to hold
+/// the true shapes when options.grow_spheres (grow_spheres_to_cover). An InputError names
+/// `spherized` when its links are not the URDF's.
 RobotModel read_urdf_robot_spherized(UrdfRobotOptions options, const std::string& spherized);
 
 /// Continuous joints get these limits (rad): two turns, so that a path can wrap once either way.

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "hump/robot/robot_model.hpp"
@@ -46,5 +47,30 @@ double shape_area(const LinkGeometry& shape);
 /// a sphere primitive exactly one, the rest are shared by surface area (largest remainders).
 /// Throws std::invalid_argument when the link has more shapes than `budget`.
 std::vector<CoverSphere> cover_shapes(const std::vector<const LinkGeometry*>& shapes, int budget);
+
+/// How far one link's spheres grew in grow_spheres_to_cover.
+struct SphereGrowth {
+  std::string link;
+  int spheres = 0;       ///< the link's spheres after growing
+  double largest = 0.0;  ///< largest growth of one of them (m)
+  bool covered = false;  ///< the link had shapes and no spheres: it got a cover of its own
+};
+
+/// Makes approximate spheres (a spherized URDF's, which leave parts of a link outside)
+/// conservative: they grow just enough that every point of each link's collision shapes lies
+/// in a sphere fixed relative to the link — one of its own or of a link rigidly attached to it,
+/// or a neighbour's sphere centred on the axis of the revolute joint between them (a rotation
+/// moves no point of its axis; that is how a spherized URDF covers a joint's housing). The
+/// shapes' surfaces are cut into triangles no longer than `piece_edge` (a box's faces exactly,
+/// a cylinder's circumscribed 32-gon prism, a sphere primitive as itself); the neediest pieces
+/// grow their nearest spheres first, a piece a grown sphere holds costs nothing, and each
+/// sphere is then trimmed to what the pieces only it holds need. A triangle lies in a ball
+/// exactly when its corners do, so the result is exact for the pieces, not sampled. A link
+/// with shapes and no spheres first gets a cover of at most `budget` spheres. `links`: only
+/// these links' shapes are held (their neighbours' spheres may grow for them); empty: all.
+/// Returns one entry per link whose shapes are held.
+std::vector<SphereGrowth> grow_spheres_to_cover(RobotModel& robot, double piece_edge = 0.005,
+                                                int budget = 8,
+                                                const std::vector<std::string>& links = {});
 
 }  // namespace hump
