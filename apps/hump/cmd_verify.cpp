@@ -1,4 +1,5 @@
-// `hump verify SCENARIO RESULT.json [--json OUT.json] [-q]`: check a planned result against its
+// `hump verify SCENARIO RESULT.json [--json OUT.json] [-q] [--sample-period S] [--exact-below M]`:
+// check a planned result against its
 // scenario on the true geometry (docs/verify.md). Exit 0 when clean, 4 when something is
 // violated, 2 when an input is invalid or the result does not belong to the scenario. The
 // summary goes to stdout, the violations (one per line) to stderr.
@@ -21,6 +22,8 @@ struct VerifyArgs {
   std::string result;
   std::string json;
   bool quiet = false;
+  double sample_period = VerifyOptions{}.sample_period;
+  double exact_below = VerifyOptions{}.exact_below;
 };
 
 // The result must be the scenario's: same robot, posture size, start posture and task.
@@ -48,7 +51,10 @@ int run_verify(const VerifyArgs& args) {
   const Problem problem = read_scenario_file(args.scenario);
   const ResultDocument doc = read_result_file(args.result);
   check_belongs(problem, doc, args.result);
-  const VerifyReport report = verify_plan(problem, doc.plan);
+  VerifyOptions options;
+  options.sample_period = args.sample_period;
+  options.exact_below = args.exact_below;
+  const VerifyReport report = verify_plan(problem, doc.plan, options);
   if (!args.json.empty()) write_file_atomically(args.json, verify_to_json(report));
   // The summary to stdout; every violation, the reason of exit code 4, to stderr.
   if (!args.quiet) std::cout << verify_summary(report, false) << std::flush;
@@ -66,6 +72,14 @@ Command add_verify_command(CLI::App& root) {
       ->required();
   sub->add_option("result", args->result, "Result file of `hump plan -o` (JSON)")->required();
   sub->add_option("--json", args->json, "Also write the report as JSON (hump.verify/1)");
+  sub->add_option("--sample-period", args->sample_period,
+                  "Seconds between the checked instants of each phase (≥ 1e-5)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-5, 1.0));
+  sub->add_option("--exact-below", args->exact_below,
+                  "Distances are exact below this (m); farther pairs are bounded, not measured. The "
+                  "verdict is the same; a finite value makes meshes cheap to verify")
+      ->check(CLI::PositiveNumber);
   sub->add_flag("-q,--quiet", args->quiet,
                 "Print only the violations, one per line (on stderr, where they always go)");
   return {sub, [args] { return run_verify(*args); }};

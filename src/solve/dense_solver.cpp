@@ -206,8 +206,10 @@ void DenseInteriorPoint::setup() {
   for (Vec* v : {&r_p_, &a_dx_, &dz_, &sigma_, &st_, &tt_, &sigma_rp_, &c_soc_}) v->resize(mi_);
   c_eq_soc_.resize(me_);
   dy_.resize(me_);
-  llt_ = Eigen::LLT<Mat>(n_);
-  lu_ = Eigen::PartialPivLU<Mat>(n_ + me_);
+  // Storage for the factorisations, set up by factorising: LLT(size) leaves its `info` unset,
+  // and moving such an object reads it (UBSan: not a valid ComputationInfo).
+  llt_.compute(Mat::Identity(n_, n_));
+  lu_.compute(Mat::Identity(n_ + me_, n_ + me_));
 }
 
 bool DenseInteriorPoint::evaluate_values(const Vec& x, double& f, Vec& g) {

@@ -83,6 +83,26 @@ TEST(VerifyCli, ACleanPlanExitsZeroAndWritesItsReport) {
   EXPECT_EQ(q.out, "");
 }
 
+// --sample-period and --exact-below reach the check: the report's sample count follows the
+// period, a bound on exact distances keeps the verdict, bad values exit 2.
+TEST(VerifyCli, SamplePeriodAndExactBelowReachTheCheck) {
+  const Fixture& f = fixture();
+  const auto samples = [&](const std::string& options) {
+    const fs::path report = f.dir / "options.json";
+    const CliRun r = run_cli("verify " + example("move_free") + " " + f.result.string() + " --json " +
+                             report.string() + " " + options);
+    EXPECT_EQ(r.exit_code, 0) << options << ": " << r.out;
+    return nlohmann::json::parse(read(report))["samples"].get<long long>();
+  };
+  const long long fine = samples(""), coarse = samples("--sample-period 0.01");
+  EXPECT_GT(fine, 5 * coarse);
+  EXPECT_EQ(samples("--exact-below 0.01"), fine);
+  for (const std::string bad : {"--sample-period 0", "--exact-below -1", "--exact-below x"}) {
+    const CliRun r = run_cli("verify " + example("move_free") + " " + f.result.string() + " " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.out;
+  }
+}
+
 TEST(VerifyCli, AnObstacleInThePlannedPathExitsFour) {
   // The same scenario with a 6 cm box where the palm passes halfway: the old plan collides.
   const Fixture& f = fixture();
