@@ -435,8 +435,12 @@ class Reader {
           variables_.push_back(j);
         }
       }
-      // Every joint off the chain is fixed at 0 (fingers, tools).
+      // Every joint off the chain is fixed: at 0 (tools), a finger joint open (make_gripper).
       if (axis.allFinite() && axis.norm() > 1e-12) f.axis = axis.normalized();
+      if (!on_path.count(j->name) && moving && j->limits &&
+          lower(child->name).find("finger") != std::string::npos) {
+        finger_joints_.emplace_back(m.chain.size(), j);
+      }
       link_frame_[f.link] = static_cast<int>(m.chain.size()) + 1;
       m.chain.push_back(f);
       push_children(child, static_cast<int>(m.chain.size()) - 1);
@@ -686,7 +690,8 @@ class Reader {
   // The gripper: the links below the tip whose name holds "finger". Width: the gap between the
   // two sides' geometry across the line joining the farthest-apart finger frames; depth: how
   // far along the hand frame's z their geometry reaches.
-  void make_gripper(RobotModel& m) {
+  ParallelGripper gripper_of(const RobotModel& m) const {
+    ParallelGripper gripper;
     const int n = static_cast<int>(m.chain.size());
     std::vector<Eigen::Isometry3d> X_BF(static_cast<std::size_t>(n) + 1, Eigen::Isometry3d::Identity());
     for (int i = 0; i < n; ++i) {
@@ -704,7 +709,6 @@ class Reader {
       if (below && lower(m.chain[static_cast<std::size_t>(f - 1)].link).find("finger") != std::string::npos)
         fingers.push_back(f);
     }
-    m.gripper = {};
     if (!fingers.empty()) {
       // Largest d·p over a finger frame's geometry in the hand frame (its origin if it has none).
       auto reach = [&](int f, const Eigen::Vector3d& d_H) {
@@ -716,7 +720,7 @@ class Reader {
       };
       double depth = -std::numeric_limits<double>::infinity();
       for (int f : fingers) depth = std::max(depth, reach(f, Eigen::Vector3d::UnitZ()));
-      m.gripper.depth = std::max(0.0, depth);
+      gripper.depth = std::max(0.0, depth);
       std::vector<Eigen::Vector3d> o;
       for (int f : fingers) {
         Eigen::Vector3d p = (X_HB * X_BF[static_cast<std::size_t>(f)]).translation();
@@ -738,8 +742,50 @@ class Reader {
           else
             inner_b = std::max(inner_b, reach(fingers[i], u));
         }
-        m.gripper.width = std::max(0.0, inner_a - inner_b);
+        gripper.width = std::max(0.0, inner_a - inner_b);
       }
+    }
+    return gripper;
+  }
+
+  // Finger joints at their lower (false) or upper (true) limits, mimic joints following the
+  // joint they mimic: each finger frame's origin moved by its joint's motion.
+  void set_fingers(RobotModel& m, const std::vector<Eigen::Isometry3d>& origins, bool upper) const {
+    const auto value_of = [&](const urdf::JointSharedPtr& j) {
+      return upper ? j->limits->upper : j->limits->lower;
+    };
+    for (const auto& [index, j] : finger_joints_) {
+      double q = value_of(j);
+      if (j->mimic) {
+        q = j->mimic->offset;
+        for (const auto& [other, r] : finger_joints_)
+          if (r->name == j->mimic->joint_name) q += j->mimic->multiplier * value_of(r);
+      }
+      ChainFrame& f = m.chain[index];
+      Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+      if (j->type == urdf::Joint::PRISMATIC) motion.translation() = q * f.axis;
+      else motion.linear() = Eigen::AngleAxisd(q, f.axis).toRotationMatrix();
+      f.origin = origins[index] * motion;
+    }
+  }
+
+  // The gripper as planned: fixed fingers as they are; finger joints open (the wider of their
+  // two limits; the other gives the closed width) and then fixed there: the planner moves the
+  // arm, and the fingers close on the object at the grasp, which it does not model.
+  void make_gripper(RobotModel& m) {
+    if (finger_joints_.empty()) {
+      m.gripper = gripper_of(m);
+    } else {
+      std::vector<Eigen::Isometry3d> origins;
+      for (const ChainFrame& f : m.chain) origins.push_back(f.origin);
+      set_fingers(m, origins, false);
+      const ParallelGripper at_lower = gripper_of(m);
+      set_fingers(m, origins, true);
+      const ParallelGripper at_upper = gripper_of(m);
+      const bool open_upper = at_upper.width >= at_lower.width;
+      if (!open_upper) set_fingers(m, origins, false);
+      m.gripper = open_upper ? at_upper : at_lower;
+      m.gripper.closed_width = (open_upper ? at_lower : at_upper).width;
     }
     if (o_.gripper_width) {
       if (!std::isfinite(*o_.gripper_width) || *o_.gripper_width < 0.0)
@@ -757,6 +803,8 @@ class Reader {
   std::vector<urdf::JointSharedPtr> path_;       // base → tip
   std::vector<urdf::JointSharedPtr> variables_;  // the posture joints, base → tip
   std::map<std::string, int> link_frame_;        // kinematic frame of each link
+  // Finger joints off the chain (index into RobotModel::chain, the joint): moved open.
+  std::vector<std::pair<std::size_t, urdf::JointSharedPtr>> finger_joints_;
 };
 
 }  // namespace

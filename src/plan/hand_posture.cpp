@@ -78,14 +78,19 @@ GripRange barrett_grip_range(const RobotModel& robot, const PlannerSettings& set
 
 namespace {
 
-// A parallel gripper with fixed fingers: nothing moves; the object must fit between the
-// fingers with kGraspGap each side, and its centre sits `depth` along z_H from the hand frame.
+// A parallel gripper, planned with its fingers fixed open: nothing moves; the object must fit
+// between them with kGraspGap each side — and, where the fingers close, be wide enough for
+// them to hold it — and its centre sits `depth` along z_H from the hand frame.
 PowerGrasp gripper_grasp(const RobotModel& robot, double object_width) {
   const double width = robot.gripper.width;
   if (object_width + 2.0 * kGraspGap > width)
     throw std::domain_error("plan_power_grasp: object width " + mm(object_width) + " plus " +
                             mm(2.0 * kGraspGap) + " is wider than the gripper's fingers are apart (" +
                             mm(width) + ")");
+  if (robot.gripper.closed_width && object_width < *robot.gripper.closed_width)
+    throw std::domain_error("plan_power_grasp: object width " + mm(object_width) +
+                            " is narrower than the gripper's fingers close (" +
+                            mm(*robot.gripper.closed_width) + "): they cannot hold it");
   PowerGrasp g;
   g.object_width = object_width;
   g.grip_width = width;

@@ -126,8 +126,10 @@ Eigen::VectorXd random_q(const RobotModel& m, std::mt19937& rng) {
   return q;
 }
 
-// FK of every link frame and the hand frame against the independent product.
-void check_forward(const UrdfRobotOptions& options, const std::string& base, int postures) {
+// FK of every link frame and the hand frame against the independent product; `fixed`: the
+// values the off-chain joints are held at (a gripper's finger joints, planned open).
+void check_forward(const UrdfRobotOptions& options, const std::string& base, int postures,
+                   const std::map<std::string, double>& fixed = {}) {
   UrdfRobotOptions o = options;
   o.hand_offset = Eigen::Translation3d(0.01, -0.02, 0.1) *
                   Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized());
@@ -139,7 +141,7 @@ void check_forward(const UrdfRobotOptions& options, const std::string& base, int
   std::string tip;
   for (int p = 0; p < postures; ++p) {
     const Eigen::VectorXd q = random_q(m, rng);
-    std::map<std::string, double> values;
+    std::map<std::string, double> values = fixed;
     for (int i = 0; i < m.arm_dof(); ++i) values[m.joint_names[static_cast<std::size_t>(i)]] = q[i];
     kin.forward(q, data);
     for (std::size_t i = 0; i + 1 < m.chain.size(); ++i) {
@@ -230,9 +232,28 @@ TEST(UrdfRobot, MinimalRobotChainAndLimits) {
   ASSERT_NE(m.find_posture("bent"), nullptr);
   EXPECT_TRUE(m.find_posture("bent")->isApprox(Eigen::Vector3d(0.5, 2.0, 0.05)));
   EXPECT_EQ(m.find_posture("open"), nullptr);  // another group's
-  // Fingers: inner faces 0.06 apart, tips 0.02 + 0.05 + 0.04 above the hand frame (the tool).
-  EXPECT_NEAR(m.gripper.width, 0.06, 1e-12);
+  // Fingers: inner faces 0.06 apart at q = 0, tips 0.02 + 0.05 + 0.04 above the hand frame
+  // (the tool). The left finger opens 0..0.04 along +y, the right one mimics it (0.5 q + 0.01,
+  // along −y): closed 0.06 + 0.01, open 0.06 + 0.04 + 0.03, planned open.
+  EXPECT_NEAR(m.gripper.width, 0.13, 1e-12);
+  ASSERT_TRUE(m.gripper.closed_width.has_value());
+  EXPECT_NEAR(*m.gripper.closed_width, 0.07, 1e-12);
   EXPECT_NEAR(m.gripper.depth, 0.09, 1e-12);
+  const Kinematics kin(m);
+  KinematicsData d = kin.make_data();
+  kin.forward(m.home, d);
+  const auto frame_of = [&](const std::string& link) {
+    for (std::size_t i = 0; i < m.chain.size(); ++i)
+      if (m.chain[i].link == link) return static_cast<int>(i) + 1;
+    return -1;
+  };
+  const Eigen::Isometry3d X_TL = d.X_WF[static_cast<std::size_t>(frame_of("tool"))].inverse() *
+                                 d.X_WF[static_cast<std::size_t>(frame_of("left_finger"))];
+  const Eigen::Isometry3d X_TR = d.X_WF[static_cast<std::size_t>(frame_of("tool"))].inverse() *
+                                 d.X_WF[static_cast<std::size_t>(frame_of("right_finger"))];
+  EXPECT_TRUE(X_TL.translation().isApprox(Eigen::Vector3d(0, 0.07, 0.05), 1e-12)) << X_TL.translation();
+  EXPECT_TRUE(X_TR.translation().isApprox(Eigen::Vector3d(0, -0.06, 0.05), 1e-12)) << X_TR.translation();
+  EXPECT_EQ(m.hand_dof(), 0);
 }
 
 TEST(UrdfRobot, MinimalRobotGeometryAndPairs) {
@@ -274,7 +295,9 @@ TEST(UrdfRobot, MinimalRobotGeometryAndPairs) {
 }
 
 TEST(UrdfRobot, MinimalRobotKinematics) {
-  check_forward(mini_options(), "base", 1000);
+  // The fingers open: the left one at its upper limit, the right one mimicking it.
+  check_forward(mini_options(), "base", 1000,
+                {{"left_finger_joint", 0.04}, {"right_finger_joint", 0.5 * 0.04 + 0.01}});
   check_jacobians(mini_options(), 1000);
 }
 

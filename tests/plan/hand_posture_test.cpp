@@ -25,6 +25,34 @@ PlannerSettings width_as_given() {
   return s;
 }
 
+// A parallel gripper planned open: an object must fit between the open fingers with the gap
+// each side, and be no narrower than the fingers close.
+TEST(PowerGrasp, AParallelGripperHoldsWhatFitsBetweenItsOpenAndClosedWidths) {
+  RobotModel robot;
+  robot.hand_kind = HandKind::kParallelGripper;
+  robot.gripper.width = 0.10;
+  robot.gripper.depth = 0.05;
+  const PlannerSettings settings;
+  const PowerGrasp fits = plan_power_grasp(robot, 0.05, settings);
+  EXPECT_DOUBLE_EQ(fits.palm_distance, 0.05);
+  EXPECT_DOUBLE_EQ(fits.grip_width, 0.10);
+  EXPECT_NO_THROW(plan_power_grasp(robot, 0.01, settings));  // fixed fingers: no closed width
+  robot.gripper.closed_width = 0.04;
+  EXPECT_NO_THROW(plan_power_grasp(robot, 0.05, settings));
+  try {
+    plan_power_grasp(robot, 0.03, settings);
+    ADD_FAILURE() << "a 30 mm object in fingers that close to 40 mm";
+  } catch (const std::domain_error& e) {
+    EXPECT_NE(std::string(e.what()).find("narrower than the gripper's fingers close"), std::string::npos) << e.what();
+  }
+  try {
+    plan_power_grasp(robot, 0.099, settings);
+    ADD_FAILURE() << "a 99 mm object in fingers 100 mm apart";
+  } catch (const std::domain_error& e) {
+    EXPECT_NE(std::string(e.what()).find("wider than the gripper's fingers are apart"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PowerGrasp, PublishedClosureOfTheBarrettEquation) {
   const RobotModel robot = make_aros(ArmSide::kRight);
   const double hi = 140.0 * kDeg;

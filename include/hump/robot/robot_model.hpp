@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,8 +69,12 @@ struct LinkGeometry {
 /// A parallel gripper at the hand frame: two fingers `width` apart (m) — fixed fingers, as the
 /// MotionBenchMaker robots have — and the depth from the hand frame to the fingertips' middle.
 struct ParallelGripper {
-  double width = 0.0;  ///< finger separation, m
+  double width = 0.0;  ///< finger separation, m (with moving fingers: open, as planned)
   double depth = 0.0;  ///< m along the hand frame's z (the approach axis)
+  /// With finger joints (a URDF's prismatic or revolute finger joints, mimics followed): the
+  /// separation at their closing limits (m); an object narrower than this cannot be held.
+  /// Unset for fixed fingers.
+  std::optional<double> closed_width;
 };
 
 /// Barrett hand geometry (three fingers, four joints: spread + one flexion per finger; the

@@ -1,6 +1,7 @@
 <?xml version="1.0"?>
 <!-- A small arm for the URDF reader's tests: 3 posture joints (revolute, continuous,
-     prismatic), a fixed tool, two fixed fingers, one shape of each kind. -->
+     prismatic), a fixed tool, two fingers (a prismatic joint and one that mimics it), one shape
+     of each kind. -->
 <robot name="mini">
   <link name="world_link"/>
   <joint name="mount" type="fixed">
@@ -70,10 +71,13 @@
       <geometry><box size="0.01 0.01 0.04"/></geometry>
     </collision>
   </link>
-  <joint name="right_finger_joint" type="fixed">
+  <joint name="right_finger_joint" type="prismatic">
     <parent link="tool"/>
     <child link="right_finger"/>
     <origin xyz="0 -0.03 0.05" rpy="0 0 0"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.04" velocity="0.1" effort="10"/>
+    <mimic joint="left_finger_joint" multiplier="0.5" offset="0.01"/>
   </joint>
   <link name="right_finger">
     <collision>
