@@ -54,7 +54,9 @@ SolveResult solve(NlpProblem& problem, const SolverOptions& options,
     dense = std::move(retry);
   }
   if (settled(dense) || !options.ipopt_fallback) return dense;
-  SolveResult reference = solve_ipopt(problem, options, warm);
+  SolverOptions fallback = options;
+  if (options.fallback_max_iterations >= 0) fallback.max_iterations = options.fallback_max_iterations;
+  SolveResult reference = solve_ipopt(problem, fallback, warm);
   reference.fallback = true;
   reference.dense_status = dense.status;
   reference.solve_ms += dense.solve_ms;

@@ -30,6 +30,9 @@ struct SolverOptions {
   /// With kDense: when the dense solve fails (any status but success or a problem error),
   /// solve again with IPOPT from the same start and return that (SolveResult::fallback).
   bool ipopt_fallback = true;
+  /// ≥ 0: IPOPT's iteration limit in that fallback instead of max_iterations (a work budget:
+  /// the planner caps a fallback that has never been seen to find a target posture).
+  int fallback_max_iterations = -1;
   double tolerance = 1e-6;             ///< IPOPT tol
   double acceptable_tolerance = 1e-3;  ///< IPOPT acceptable_tol
   double constraint_tolerance = 1e-6;  ///< IPOPT constr_viol_tol (absolute, constraint units)
