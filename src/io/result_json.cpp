@@ -158,6 +158,7 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
   Json nlps = Json::array();
   for (const NlpRecord& r : m.nlps) nlps.push_back(nlp_json(r, options));
   out["nlps"] = nlps;
+  out["nlps_reused"] = m.nlps_reused;
   Json phases = Json::array();
   for (const PhaseResult& p : m.phases) phases.push_back(phase_json(p));
   out["phases"] = phases;

@@ -522,6 +522,8 @@ MovementResult Reader::movement(const Json& j, int dof) {
       (std::strcmp(name, "measures") == 0 ? m.measures : m.measures_all_phases) = measures(mj);
   }
   m.end_state = state_at(j, "end_state", dof, true);
+  if (j.contains("nlps_reused"))  // results written before it existed have none
+    m.nlps_reused = integer_at(j, "nlps_reused", 0, std::numeric_limits<int>::max());
   {
     const Json& nj = key(j, "nlps");
     At at(*this, std::string("nlps"));

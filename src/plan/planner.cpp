@@ -13,6 +13,7 @@
 #include "hump/plan/phase_check.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/trajectory/closed_forms.hpp"
+#include "planner_internal.hpp"
 
 namespace hump {
 
@@ -42,22 +43,10 @@ std::optional<UprightConstraint> upright_of(const MovementSpec& spec, const Held
                            spec.keep_upright->max_tilt, palm_frame};
 }
 
-// What stays fixed while a task is planned.
-struct Context {
-  const Problem& problem;
-  const RobotModel& robot;
-  const PlannerSettings& settings;
-  Kinematics kin;
-  TimingOptions timing;
-  /// target_clearance_margin of transport target postures (a retry raises it).
-  double transport_margin = 0.0;
-};
-
-// A failure of the current movement, recorded where it happened.
-struct Failure {
-  std::string phase, nlp, reason;
-  double direct_shortfall = 0.0;  // m: how far the direct transport fell short of a clearance
-};
+using detail::Context;
+using detail::Failure;
+using detail::TargetChoices;
+using detail::target_posture;
 
 // One planned phase before it is stored: the closed form and its timing.
 struct TimedPhase {
@@ -72,42 +61,6 @@ Eigen::Isometry3d palm_pose(const Context& c, const Eigen::VectorXd& q) {
   KinematicsData d = c.kin.make_data();
   c.kin.forward(q, d);
   return d.X_WF[c.kin.palm_frame()];
-}
-
-// Target posture for a required palm pose, or the failure.
-std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::string& phase,
-                                              const Eigen::VectorXd& start,
-                                              const Eigen::VectorXd& hand,
-                                              const Eigen::Isometry3d& X_WP, ClearanceSet cs,
-                                              MovementResult& m, Failure& fail) {
-  PlannerSettings settings = c.settings;
-  if (phase == "transport") settings.target_clearance_margin = c.transport_margin;
-  TargetPostureRequest req;
-  req.robot = &c.robot;
-  req.start = start;
-  req.hand = hand;
-  req.X_WP = X_WP;
-  req.clearances = std::move(cs);
-  req.phase = phase;
-  TargetPostureResult r = solve_target_posture(req, settings);
-  m.nlps.push_back(r.record);
-  // IPOPT is local: a solve from the start posture may end infeasible although the pose is
-  // reachable. Retry from fixed, deterministic other starts before giving up.
-  const int n = c.robot.arm_dof();
-  const Eigen::VectorXd mid = 0.5 * (c.robot.q_min + c.robot.q_max);
-  for (const Eigen::VectorXd& alt : {Eigen::VectorXd(c.robot.home.head(n)), Eigen::VectorXd(mid.head(n))}) {
-    if (r.ok() || r.status == TargetPostureStatus::kCollision) break;
-    if (r.solve.iterations == 0 && r.status == TargetPostureStatus::kUnreachable) break;  // by reach
-    req.initial_arm = alt;
-    r = solve_target_posture(req, settings);
-    m.nlps.push_back(r.record);
-  }
-  if (!r.ok()) {
-    fail = {phase, "target posture",
-            std::string("target ") + to_string(r.status) + (r.message.empty() ? "" : ": " + r.message)};
-    return std::nullopt;
-  }
-  return r.posture;
 }
 
 // Times a phase whose shape is given as a function of its duration.
@@ -279,8 +232,11 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
   }
   BounceSpec spec = make_bounce_spec(c.robot, c.settings, type, start.q, steps);
   for (int attempt = 0; attempt < 4; ++attempt) {
-    const BounceResult b = solve_bounce_posture(c.kin, cs, direct, spec, c.settings.bounce_solver);
-    m.nlps.push_back(b.record);
+    bool reused = false;
+    const BounceResult b = detail::solve_bounce_posture_once(c.memo, c.kin, cs, direct, spec,
+                                                             c.settings.bounce_solver, reused);
+    if (reused) ++m.nlps_reused;
+    else m.nlps.push_back(b.record);
     if (!b) {
       fail = {"transport", "bounce posture",
               std::string("no collision-free bounce posture (") + to_string(b.status) + ")" +
@@ -499,6 +455,13 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   if (spec.type == MovementType::kMove) {
     Eigen::VectorXd q_tar;
     const ClearanceSet cs = clearances({});
+    const auto moved = [&](TimedPhase&& tran) {
+      store_phase(c, "transport", std::move(tran), clock, m);
+      if (held && held->upright)
+        m.tilt = TiltRecord{held->object, held->upright->max_tilt,
+                            m.phases.empty() ? 0.0 : m.phases.front().held_tilt};
+      return finish(true);
+    };
     if (spec.posture) {
       q_tar = with_hand(robot, *spec.posture, hand_tran);
     } else {
@@ -507,18 +470,29 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
         fail = {"transport", "", "no target named " + spec.target};
         return finish(false);
       }
-      auto q = target_posture(c, "transport", state.q, hand_tran, target->X_WT, cs, m, fail);
-      if (!q) return finish(false);
+      // The paper's target posture; only when the NLP finds none, those from the seeds,
+      // cheapest first, until one's transport plans.
+      TargetChoices choices(c, "transport", state.q, hand_tran, target->X_WT, cs);
+      std::optional<Eigen::VectorXd> q = choices.get(0, m, fail);
+      if (!q) {
+        const Failure first = fail;
+        for (int k = 1; (q = choices.get(k, m, fail)); ++k) {
+          auto tran = plan_transport(c, state, JointState::at_rest(*q), spec.type, cs,
+                                     spec.avoid_obstacles, nullptr, m, fail);
+          if (!tran) continue;
+          return moved(std::move(*tran));
+        }
+        fail = first;
+        fail.reason += "; " + std::to_string(choices.alternatives()) +
+                       " other target posture(s) from starts over the arm's redundancy, none planned";
+        return finish(false);
+      }
       q_tar = *q;
     }
     auto tran = plan_transport(c, state, JointState::at_rest(q_tar), spec.type, cs,
                                spec.avoid_obstacles, nullptr, m, fail);
     if (!tran) return finish(false);
-    store_phase(c, "transport", std::move(*tran), clock, m);
-    if (held && held->upright)
-      m.tilt = TiltRecord{held->object, held->upright->max_tilt,
-                          m.phases.empty() ? 0.0 : m.phases.front().held_tilt};
-    return finish(true);
+    return moved(std::move(*tran));
   }
 
   // --- pick / place: target postures of each phase, in order, each from the previous one.
@@ -535,88 +509,124 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
   if (pick) tran_spec.target_object = spec.object;
   if (!spec.approach) tran_spec = near_target;
   const ClearanceSet cs_tran = clearances(tran_spec);
-  auto q_tran = target_posture(c, "transport", state.q, hand_tran,
-                               palm_pose_for_target(X_WT_tran, palm_distance), cs_tran, m, fail);
-  if (!q_tran) return finish(false);
-  Eigen::VectorXd q_app = *q_tran;
   const ClearanceSet cs_app = clearances(near_target);
-  if (spec.approach) {
-    auto q = target_posture(c, "approach", *q_tran, hand_app, palm_pose_for_target(X_WT, palm_distance),
-                            cs_app, m, fail);
-    if (!q) return finish(false);
-    q_app = *q;
-  }
-
-  // Grasp or release at the approach's end: the held object and the scene change.
-  std::optional<Held> held_after = held;
-  Scene scene_after = scene;
-  if (pick) {
-    Held h;
-    h.object = spec.object;
-    h.grasp = *grasp;
-    h.X_PO = palm_pose(c, q_app).inverse() * object->X_WO;
-    h.spheres = cover_held_object(*object, h.X_PO, c.kin.palm_frame(), robot.sphere_inflation,
-                                  robot.palm_sphere_radius);
-    h.upright = upright_of(spec, h, c.kin.palm_frame());
-    held_after = h;
-  } else {
-    const Eigen::Isometry3d X_WO = palm_pose(c, q_app) * held->X_PO;
-    for (Object& o : scene_after.objects)
-      if (o.name == held->object) o.X_WO = X_WO;
-    held_after.reset();
-  }
-
-  Eigen::VectorXd q_ret = q_app;
-  std::optional<ClearanceSet> cs_ret;
-  if (spec.retreat) {
-    TargetClearanceSpec ret_spec;
-    if (pick) {
-      ret_spec.held_object = held_after->object;
-      ret_spec.held_spheres = held_after->spheres;
-      ret_spec.held_upright = held_after->upright;
-      ret_spec.held_on_support = true;  // the object leaves the table during the retreat
-    } else {
-      ret_spec.target_object = held->object;  // just released: the fingers open around it
-      ret_spec.grasping_target = true;
+  TargetChoices tran_choices(c, "transport", state.q, hand_tran,
+                             palm_pose_for_target(X_WT_tran, palm_distance), cs_tran);
+  // One transport target posture and what follows from it. kNext: another transport target
+  // posture may do (a later target posture or a linear phase failed); kStop: the movement
+  // fails as it is (the transport of the first choice: the retries of the callers take it).
+  enum class Outcome { kPlanned, kNext, kStop };
+  const auto plan_from = [&](const Eigen::VectorXd& q_tran, bool first) {
+    Eigen::VectorXd q_app = q_tran;
+    if (spec.approach) {
+      auto q = target_posture(c, "approach", q_tran, hand_app, palm_pose_for_target(X_WT, palm_distance),
+                              cs_app, m, fail, !first);
+      if (!q) return Outcome::kNext;
+      q_app = *q;
     }
-    ret_spec.obstacle_clearance = spec.obstacle_clearance;
-    cs_ret = make_target_clearances(robot, scene_after, ret_spec, s);
-    auto q = target_posture(c, "retreat", q_app, hand_ret,
-                            palm_pose_for_target(retreat_end_pose(X_WT, *spec.retreat), palm_distance),
-                            *cs_ret, m, fail);
-    if (!q) return finish(false);
-    q_ret = *q;
-  }
 
-  // Time the approach first: its start velocity is the transport's end state.
-  std::optional<TimedPhase> app;
-  JointState tran_end = JointState::at_rest(q_app);
-  if (spec.approach) {
-    app = plan_linear_phase(c, "approach", *q_tran, q_app, cs_app, fail);
-    if (!app) return finish(false);
-    tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(*q_tran);
+    // Grasp or release at the approach's end: the held object and the scene change.
+    std::optional<Held> held_after = held;
+    Scene scene_after = scene;
+    if (pick) {
+      Held h;
+      h.object = spec.object;
+      h.grasp = *grasp;
+      h.X_PO = palm_pose(c, q_app).inverse() * object->X_WO;
+      h.spheres = cover_held_object(*object, h.X_PO, c.kin.palm_frame(), robot.sphere_inflation,
+                                    robot.palm_sphere_radius);
+      h.upright = upright_of(spec, h, c.kin.palm_frame());
+      held_after = h;
+    } else {
+      const Eigen::Isometry3d X_WO = palm_pose(c, q_app) * held->X_PO;
+      for (Object& o : scene_after.objects)
+        if (o.name == held->object) o.X_WO = X_WO;
+      held_after.reset();
+    }
+
+    Eigen::VectorXd q_ret = q_app;
+    std::optional<ClearanceSet> cs_ret;
+    if (spec.retreat) {
+      TargetClearanceSpec ret_spec;
+      if (pick) {
+        ret_spec.held_object = held_after->object;
+        ret_spec.held_spheres = held_after->spheres;
+        ret_spec.held_upright = held_after->upright;
+        ret_spec.held_on_support = true;  // the object leaves the table during the retreat
+      } else {
+        ret_spec.target_object = held->object;  // just released: the fingers open around it
+        ret_spec.grasping_target = true;
+      }
+      ret_spec.obstacle_clearance = spec.obstacle_clearance;
+      cs_ret = make_target_clearances(robot, scene_after, ret_spec, s);
+      auto q = target_posture(c, "retreat", q_app, hand_ret,
+                              palm_pose_for_target(retreat_end_pose(X_WT, *spec.retreat), palm_distance),
+                              *cs_ret, m, fail, !first);
+      if (!q) return Outcome::kNext;
+      q_ret = *q;
+    }
+
+    // Time the approach first: its start velocity is the transport's end state.
+    std::optional<TimedPhase> app;
+    JointState tran_end = JointState::at_rest(q_app);
+    if (spec.approach) {
+      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, fail);
+      if (!app) return Outcome::kNext;
+      tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(q_tran);
+    }
+    // The retreat does not depend on the transport: for a later choice it is checked first,
+    // so that a retreat that fails costs no bounce NLP (the first keeps the paper's order).
+    std::optional<TimedPhase> ret;
+    const auto plan_retreat = [&] {
+      if (spec.retreat) ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail, retreat_to_rest);
+      return !spec.retreat || ret.has_value();
+    };
+    if (!first && !plan_retreat()) return Outcome::kNext;
+    const Phase* next = app && app->phase ? &*app->phase : nullptr;
+    auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, next, m,
+                               fail);
+    if (!tran) return first ? Outcome::kStop : Outcome::kNext;
+    if (first && !plan_retreat()) return Outcome::kNext;
+    store_phase(c, "transport", std::move(*tran), clock, m);
+    if (app) store_phase(c, "approach", std::move(*app), clock, m);
+    if (ret) store_phase(c, "retreat", std::move(*ret), clock, m);
+    // An upright object carried in the transport and approach (place) or the retreat (pick).
+    const std::optional<UprightConstraint>& upright = pick ? held_after->upright : held->upright;
+    if (upright) {
+      m.tilt = TiltRecord{upright->object, upright->max_tilt, 0.0};
+      for (const PhaseResult& ph : m.phases) m.tilt->largest = std::max(m.tilt->largest, ph.held_tilt);
+    }
+    held = held_after;
+    scene = scene_after;
+    return Outcome::kPlanned;
+  };
+
+  // The paper's transport target posture first; when it or a phase after it fails, others.
+  Failure first_failure;
+  int tried = 0;
+  for (int k = 0;; ++k) {
+    const std::optional<Eigen::VectorXd> q_tran = tran_choices.get(k, m, fail);
+    if (k == 0) {
+      if (q_tran) {
+        const Outcome o = plan_from(*q_tran, true);
+        if (o == Outcome::kPlanned) return finish(true);
+        if (o == Outcome::kStop) return finish(false);
+      }
+      first_failure = fail;
+      continue;
+    }
+    if (!q_tran) break;
+    ++tried;
+    if (plan_from(*q_tran, false) == Outcome::kPlanned) return finish(true);
   }
-  const Phase* next = app && app->phase ? &*app->phase : nullptr;
-  auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, next, m,
-                             fail);
-  if (!tran) return finish(false);
-  std::optional<TimedPhase> ret;
-  if (spec.retreat) {
-    ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail, retreat_to_rest);
-    if (!ret) return finish(false);
-  }
-  store_phase(c, "transport", std::move(*tran), clock, m);
-  if (app) store_phase(c, "approach", std::move(*app), clock, m);
-  if (ret) store_phase(c, "retreat", std::move(*ret), clock, m);
-  // An upright object carried in the transport and approach (place) or the retreat (pick).
-  const std::optional<UprightConstraint>& upright = pick ? held_after->upright : held->upright;
-  if (upright) {
-    m.tilt = TiltRecord{upright->object, upright->max_tilt, 0.0};
-    for (const PhaseResult& ph : m.phases) m.tilt->largest = std::max(m.tilt->largest, ph.held_tilt);
-  }
-  held = held_after;
-  scene = scene_after;
-  return finish(true);
+  const std::string last = fail.reason;
+  const std::string last_where = fail.phase + (fail.nlp.empty() ? "" : " (" + fail.nlp + ")");
+  fail = first_failure;
+  fail.reason += tried == 0 ? "; no other transport target posture from starts over the arm's redundancy"
+                            : "; " + std::to_string(tried) +
+                                  " other transport target posture(s) from starts over the arm's "
+                                  "redundancy failed too, the last in " + last_where + ": " + last;
+  return finish(false);
 }
 
 // A transport target posture keeps target_clearance_margin off its clearances, but the
@@ -642,6 +652,7 @@ MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& 
         plan_movement(wider, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
     spent_ms += again.solve_ms;
     again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
+    again.nlps_reused += m.nlps_reused;
     m = std::move(again);
   }
   m.solve_ms = spent_ms;
@@ -665,9 +676,10 @@ TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSetti
 }
 
 Plan plan_task(const Problem& problem) {
+  detail::NlpMemo memo;  // for the whole task: a retry may pose an earlier movement's NLPs
   Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
             planner_timing_options(problem.robot, problem.settings),
-            problem.settings.target_clearance_margin};
+            problem.settings.target_clearance_margin, &memo};
   Plan plan;
   JointState state = JointState::at_rest(problem.start_posture);
   Scene scene = problem.scene;
@@ -692,12 +704,21 @@ Plan plan_task(const Problem& problem) {
     // A movement that starts moving (the previous retreat, (29)) and fails — a hand-off that
     // overshoots, or anything the inherited velocity causes — is planned again from rest,
     // with the previous movement's retreat ending at rest (a stop the paper does not make).
-    if (!m.ok && before_previous && !(before.state.qd.isZero() && before.state.qdd.isZero())) {
+    // Only a transport depends on the start's velocity: a failed target posture or linear
+    // phase would fail again from the same posture (to rounding), at the cost of its NLPs.
+    const bool from_rest_may_help =
+        m.failure_phase == "transport" && m.failure_nlp != "target posture";
+    if (!m.ok && from_rest_may_help && before_previous &&
+        !(before.state.qd.isZero() && before.state.qdd.isZero())) {
       Before b = *before_previous;
       MovementResult previous = plan_movement_with_margins(
           c, problem.task[plan.movements.size() - 1], b.state, b.scene, b.held, b.clock, true);
       if (previous.ok) {
-        previous.solve_ms += plan.movements.back().solve_ms;
+        // Its NLPs were solved in the first plan of it; this one reuses them.
+        MovementResult& first = plan.movements.back();
+        previous.solve_ms += first.solve_ms;
+        previous.nlps.insert(previous.nlps.begin(), first.nlps.begin(), first.nlps.end());
+        previous.nlps_reused += first.nlps_reused;
         previous.retreat_ends_at_rest = true;
         plan.movements.back() = std::move(previous);
         state = b.state;
@@ -705,10 +726,12 @@ Plan plan_task(const Problem& problem) {
         held = b.held;
         clock = b.clock;
         before = b;  // what this movement now starts from
-        const double failed_ms = m.solve_ms;
+        MovementResult failed = std::move(m);
         m = plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
         m.retreat_ends_at_rest = end_at_rest && m.ok;
-        m.solve_ms += failed_ms;
+        m.solve_ms += failed.solve_ms;
+        m.nlps.insert(m.nlps.begin(), failed.nlps.begin(), failed.nlps.end());
+        m.nlps_reused += failed.nlps_reused;
       }
     }
     plan.movements.push_back(std::move(m));

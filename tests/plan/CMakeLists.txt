@@ -16,3 +16,5 @@ target_include_directories(plan_dense_bounce_test PRIVATE ${PROJECT_SOURCE_DIR}/
 hump_add_test(NAME plan_bounce_agreement_test LABEL property SOURCES bounce_agreement_test.cpp)
 hump_add_test(NAME plan_chain_planner_test LABEL unit SOURCES chain_planner_test.cpp)
 hump_add_test(NAME plan_aros_golden_test LABEL unit SOURCES aros_golden_test.cpp)
+hump_add_test(NAME plan_target_seeds_test LABEL unit SOURCES target_seeds_test.cpp)
+hump_add_test(NAME plan_planner_retry_test LABEL unit SOURCES planner_retry_test.cpp)

@@ -64,7 +64,10 @@ struct MovementResult {
   std::string failure_nlp;
   std::string failure_reason;
   std::vector<PhaseResult> phases;
-  std::vector<NlpRecord> nlps;
+  std::vector<NlpRecord> nlps;  ///< every NLP solved for this movement, in order
+  /// NLPs posed again with inputs identical to one solved before in the task (a retry that
+  /// changes nothing): their answer was reused, not solved again, and they are not in nlps.
+  int nlps_reused = 0;
   double solve_ms = 0.0;   ///< wall clock of planning the movement (ms; the measures below excluded)
   /// Of the palm path (1 kHz resampling of the closed forms) over the movement's phases but
   /// its retreat: the paper's convention, where a retreat is the start of the next movement's
