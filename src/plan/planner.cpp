@@ -706,14 +706,15 @@ Plan plan_task(const Problem& problem) {
     // with the previous movement's retreat ending at rest (a stop the paper does not make).
     // Only a transport depends on the start's velocity: a failed target posture or linear
     // phase would fail again from the same posture (to rounding), at the cost of its NLPs.
+    // The previous movement still ends at rest then: the plan handed out stops there.
     const bool from_rest_may_help =
         m.failure_phase == "transport" && m.failure_nlp != "target posture";
-    if (!m.ok && from_rest_may_help && before_previous &&
-        !(before.state.qd.isZero() && before.state.qdd.isZero())) {
+    if (!m.ok && before_previous && !(before.state.qd.isZero() && before.state.qdd.isZero())) {
       Before b = *before_previous;
       MovementResult previous = plan_movement_with_margins(
           c, problem.task[plan.movements.size() - 1], b.state, b.scene, b.held, b.clock, true);
-      if (previous.ok) {
+      const bool replanned = previous.ok;
+      if (replanned) {
         // Its NLPs were solved in the first plan of it; this one reuses them.
         MovementResult& first = plan.movements.back();
         previous.solve_ms += first.solve_ms;
@@ -726,6 +727,8 @@ Plan plan_task(const Problem& problem) {
         held = b.held;
         clock = b.clock;
         before = b;  // what this movement now starts from
+      }
+      if (replanned && from_rest_may_help) {
         MovementResult failed = std::move(m);
         m = plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
         m.retreat_ends_at_rest = end_at_rest && m.ok;
