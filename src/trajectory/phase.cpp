@@ -72,6 +72,8 @@ std::string_view to_string(PhaseKind kind) {
       return "approach";
     case PhaseKind::kRetreat:
       return "retreat";
+    case PhaseKind::kVia:
+      return "via";
   }
   return "unknown";
 }
@@ -163,11 +165,16 @@ Phase Phase::make(PhaseKind kind, const JointState& start, const JointState& tar
       c.col(4) = (5.0 / 3.0) * delta;
       c.col(5) = (-2.0 / 3.0) * delta;
       break;
+    case PhaseKind::kVia:  // built by Phase::via (via_phase.cpp), never here
+      throw std::logic_error("Phase::make: a via phase is built by Phase::via");
   }
   return p;
 }
 
 Phase Phase::with_duration(double duration) const {
+  if (kind_ == PhaseKind::kVia)
+    return via(JointState{q0_, qd0_, qdd0_}, JointState{q_target_, qd_target_, qdd_target_}, via_q_,
+               via_tau_, duration);
   return make(kind_, JointState{q0_, qd0_, qdd0_}, JointState{q_target_, qd_target_, qdd_target_},
               bounce_, duration);
 }
@@ -191,6 +198,18 @@ void Phase::evaluate(double t, JointSample& out) const {
   out.qd.resize(n);
   out.qdd.resize(n);
   out.qddd.resize(n);
+  if (kind_ == PhaseKind::kVia) {
+    double x = 0.0;
+    const int s = piece_of(tau, x);
+    const double hT = T * ((s == static_cast<int>(via_tau_.size()) ? 1.0 : via_tau_[s]) - (s == 0 ? 0.0 : via_tau_[s - 1]));
+    const PowerRows r = power_rows(x);
+    const auto& c = (*pieces_)[static_cast<size_t>(s)];
+    out.q.noalias() = c * r.p0;
+    out.qd.noalias() = c * (r.p1 / hT);
+    out.qdd.noalias() = c * (r.p2 / (hT * hT));
+    out.qddd.noalias() = c * (r.p3 / (hT * hT * hT));
+    return;
+  }
   const PowerRows r = power_rows(tau);
   out.q.noalias() = coeffs_ * r.p0;
   out.qd.noalias() = coeffs_ * (r.p1 / T);
@@ -217,6 +236,11 @@ JointMotion Phase::evaluate_joint(int joint, double t) const {
                             " is not in [0, " + std::to_string(dof()) + ")");
   const double tau = normalized_time(t);
   const double T = duration_;
+  if (kind_ == PhaseKind::kVia) {
+    JointSample s;
+    evaluate(t, s);
+    return {s.q[joint], s.qd[joint], s.qdd[joint], s.qddd[joint]};
+  }
   const PowerRows r = power_rows(tau);
   const auto c = coeffs_.row(joint).transpose();
   JointMotion m;

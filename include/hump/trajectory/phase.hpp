@@ -2,12 +2,16 @@
 // 5.2–5.4): direct (22), back-and-forth (14), composite (23), approach (26), retreat (29).
 // Each is an exact function of t ∈ [0, T] with exact first, second and third derivatives
 // (derived here, not copied from the paper's (24)/(25): see docs/trajectory.md). The
-// approach starts as (26) but, unlike it, stops at rest with zero acceleration.
+// approach starts as (26) but, unlike it, stops at rest with zero acceleration. The via
+// movement (not in the paper) is the minimum-jerk movement through several via-postures
+// (docs/via-postures.md).
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string_view>
+#include <vector>
 
 #include "hump/trajectory/joint_sample.hpp"
 
@@ -19,9 +23,10 @@ enum class PhaseKind {
   kComposite,     ///< (23) = (22) + (14): the transport phase
   kApproach,      ///< starts as (26), 5Δ/(4T) rad/s and zero acceleration; stops at rest
   kRetreat,       ///< (29): starts at rest; ends at 10Δ/(3T) rad/s, 20Δ/(3T²) rad/s²
+  kVia,           ///< minimum jerk through via-postures: piecewise quintic, C⁴ at the vias
 };
 
-/// "direct", "back_and_forth", "composite", "approach", "retreat".
+/// "direct", "back_and_forth", "composite", "approach", "retreat", "via".
 std::string_view to_string(PhaseKind kind);
 
 /// The bounce posture of a back-and-forth movement.
@@ -60,6 +65,16 @@ class Phase {
   /// q̇(T) = 10(q_ret − q0)/(3T), q̈(T) = 20(q_ret − q0)/(3T²).
   static Phase retreat(const Eigen::VectorXd& q0, const Eigen::VectorXd& q_ret, double duration);
 
+  /// Minimum-jerk movement from `start` through the via-postures (columns of `vias`, passed at
+  /// τ = via_times[i], strictly increasing in (0, 1)) to `target` in `duration` s: among all
+  /// functions with these six boundary conditions that pass the vias at those times, the one
+  /// of least ∫ |q⃛|² dt (Flash & Hogan 1985). It is a quintic between vias, continuous up to
+  /// the fourth derivative at each (the optimality conditions), solved as one linear system
+  /// (via_phase.cpp). No vias is the direct movement (22). Throws std::invalid_argument on
+  /// bad sizes, times or values.
+  static Phase via(const JointState& start, const JointState& target, const Eigen::MatrixXd& vias,
+                   const Eigen::VectorXd& via_times, double duration);
+
   PhaseKind kind() const { return kind_; }
   int dof() const { return static_cast<int>(q0_.size()); }
   /// T (s).
@@ -69,6 +84,17 @@ class Phase {
   const Eigen::VectorXd& target_position() const { return q_target_; }
   /// The bounce of a back-and-forth or composite phase.
   const std::optional<Bounce>& bounce() const { return bounce_; }
+  /// The via-postures (dof × k, rad) and their times τ_i (fractions of T) of a via phase;
+  /// empty otherwise.
+  const Eigen::MatrixXd& via_postures() const { return via_q_; }
+  const Eigen::VectorXd& via_times() const { return via_tau_; }
+  /// A via phase's polynomial pieces: piece s spans τ ∈ [knots[s], knots[s+1]] and is
+  /// q = Σ_j c_j x^j with x = (τ − knots[s]) / (knots[s+1] − knots[s]) (c: dof × 6, rad).
+  /// knots = 0, via_times…, 1. Empty for other kinds.
+  const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 6>>& via_pieces() const;
+  /// ∫₀¹ |d³q/dτ³|² dτ summed over the joints (rad²), exact for a via or direct phase
+  /// (Gauss–Legendre on each quintic piece); ∫₀ᵀ |q⃛|² dt is this / T⁵.
+  double squared_jerk_integral() const;
 
   /// The same phase over another duration (s), with the same absolute boundary conditions.
   Phase with_duration(double duration) const;
@@ -107,6 +133,13 @@ class Phase {
   Eigen::Matrix<double, Eigen::Dynamic, 6> coeffs_;
   // θ_b − θ₀ (rad); empty without a back-and-forth term.
   Eigen::VectorXd amplitude_;
+  // A via phase: its via-postures and times, and the pieces (shared: a Phase stays cheap to
+  // copy, and the pieces never change once built).
+  Eigen::MatrixXd via_q_;
+  Eigen::VectorXd via_tau_;
+  std::shared_ptr<const std::vector<Eigen::Matrix<double, Eigen::Dynamic, 6>>> pieces_;
+  // Piece index and x of τ for a via phase.
+  int piece_of(double tau, double& x) const;
 };
 
 }  // namespace hump
