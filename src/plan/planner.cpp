@@ -12,6 +12,7 @@
 #include "hump/plan/hand_posture.hpp"
 #include "hump/plan/phase_check.hpp"
 #include "hump/plan/target_posture.hpp"
+#include "hump/plan/via_movement.hpp"
 #include "hump/trajectory/closed_forms.hpp"
 
 namespace hump {
@@ -51,6 +52,9 @@ struct Context {
   TimingOptions timing;
   /// target_clearance_margin of transport target postures (a retry raises it).
   double transport_margin = 0.0;
+  /// The bounce has failed for this movement: a colliding direct transport goes through
+  /// via-postures instead (plan_movement_with_margins).
+  bool via = false;
 };
 
 // A failure of the current movement, recorded where it happened.
@@ -249,6 +253,32 @@ std::string late_shortfall_note(const Context& c, const Phase& direct, int steps
   return note.str();
 }
 
+// A transport through via-postures along a guide path (via_movement.hpp), densely checked.
+std::optional<TimedPhase> via_transport(const Context& c, const JointState& start,
+                                        const JointState& end, const ClearanceSet& cs,
+                                        Failure& fail) {
+  ViaRequest req;
+  req.kin = &c.kin;
+  req.clearances = &cs;
+  req.q_min = c.robot.q_min;
+  req.q_max = c.robot.q_max;
+  req.limit_margin = c.settings.limit_margin;
+  req.start = start;
+  req.target = end;
+  req.timing = c.timing;
+  req.dense_check_factor = c.settings.dense_check_factor;
+  ViaResult v = plan_via_movement(req);
+  if (!v) {
+    fail = {"transport", "via postures", v.message};
+    return std::nullopt;
+  }
+  TimedPhase out;
+  out.phase = std::move(v.phase);
+  out.timing = v.timing;
+  out.check = v.check;
+  return out;
+}
+
 // The transport: direct movement, and when it collides a bounce posture (Algorithm 1, 17–19),
 // then the dense check; a dense-check failure is repaired by denser constraints and a margin.
 std::optional<TimedPhase> plan_transport(const Context& c, const JointState& start,
@@ -277,6 +307,7 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
                                  out.check.reason};
     return std::nullopt;
   }
+  if (c.via) return via_transport(c, start, end, cs, fail);
   BounceSpec spec = make_bounce_spec(c.robot, c.settings, type, start.q, steps);
   for (int attempt = 0; attempt < 4; ++attempt) {
     const BounceResult b = solve_bounce_posture(c.kin, cs, direct, spec, c.settings.bounce_solver);
@@ -427,6 +458,7 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       m.failure_reason = fail.reason;
       m.phases.clear();  // never hand out what was not fully planned and checked
     }
+    m.strategy = movement_strategy(m);
     // Planning ends here; the measures describe the result and are not part of its cost.
     m.solve_ms = ms_since(t0);
     if (ok) {
@@ -643,6 +675,22 @@ MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& 
     spent_ms += again.solve_ms;
     again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
     m = std::move(again);
+  }
+  // The paper's method (and its margin retries) found no clear bounce: the same movement
+  // through via-postures, without solving the bounce NLPs again.
+  if (!m.ok && m.failure_phase == "transport" && m.failure_nlp == "bounce posture" &&
+      c.settings.via_postures) {
+    Context via = c;
+    via.via = true;
+    MovementResult again = plan_movement(via, spec, state, scene, held, clock, retreat_to_rest);
+    spent_ms += again.solve_ms;
+    if (again.ok) {
+      again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
+      m = std::move(again);
+    } else {
+      m.nlps.insert(m.nlps.end(), again.nlps.begin(), again.nlps.end());
+      m.failure_reason += "; through via-postures: " + again.failure_reason;
+    }
   }
   m.solve_ms = spent_ms;
   return m;

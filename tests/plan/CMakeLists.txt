@@ -16,3 +16,4 @@ target_include_directories(plan_dense_bounce_test PRIVATE ${PROJECT_SOURCE_DIR}/
 hump_add_test(NAME plan_bounce_agreement_test LABEL property SOURCES bounce_agreement_test.cpp)
 hump_add_test(NAME plan_chain_planner_test LABEL unit SOURCES chain_planner_test.cpp)
 hump_add_test(NAME plan_aros_golden_test LABEL unit SOURCES aros_golden_test.cpp)
+hump_add_test(NAME plan_via_movement_test LABEL unit SOURCES via_movement_test.cpp)

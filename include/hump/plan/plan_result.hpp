@@ -63,6 +63,9 @@ struct MovementResult {
   std::string failure_phase;
   std::string failure_nlp;
   std::string failure_reason;
+  /// How the transport was made: "direct", "bounce" (a bounce posture, (23)) or "via(k)"
+  /// (k via-postures, docs/via-postures.md); empty for a failed movement.
+  std::string strategy;
   std::vector<PhaseResult> phases;
   std::vector<NlpRecord> nlps;
   double solve_ms = 0.0;   ///< wall clock of planning the movement (ms; the measures below excluded)

@@ -52,6 +52,10 @@ struct PlannerSettings {
   /// direct movement (22). True hands (29)'s end velocity over instead, for a caller that
   /// plans the next movement itself.
   bool hand_over_at_end = false;
+  /// When no bounce posture clears a transport (after the margin retries), plan it through
+  /// via-postures along a guide path instead (docs/via-postures.md). False: the paper's
+  /// method alone, and such a movement fails.
+  bool via_postures = true;
   /// Dense check after planning: samples per planner step (≥ 10).
   int dense_check_factor = 10;
   /// Solver settings per NLP kind (the original's IPOPT: tol 1e-6 / 1e-3, acceptable 1e-3 /
