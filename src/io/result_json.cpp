@@ -107,6 +107,19 @@ Json phase_json(const PhaseResult& p) {
   } else {
     out["bounce"] = nullptr;
   }
+  if (phase.kind() == PhaseKind::kVia) {
+    // The vias and their times rebuild it; the pieces let a reader evaluate it without
+    // solving the system (the viewer).
+    Json v = Json::object();
+    v["q"] = columns_json(phase.via_postures());
+    v["t"] = vector_json(phase.via_times());
+    Json pieces = Json::array();
+    for (const auto& c : phase.via_pieces()) pieces.push_back(columns_json(c.transpose()));
+    v["pieces"] = pieces;
+    out["via"] = v;
+  } else {
+    out["via"] = nullptr;
+  }
   Json samples = Json::object();
   samples["t"] = vector_json(p.samples.t);
   samples["q"] = columns_json(p.samples.q);
@@ -131,6 +144,10 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
     failure["reason"] = m.failure_reason;
     out["failure"] = failure;
   }
+  if (m.ok)
+    out["strategy"] = m.strategy;
+  else
+    out["strategy"] = nullptr;
   out["solve_ms"] = options.wall_clock ? m.solve_ms : 0.0;
   out["retreat_ends_at_rest"] = m.retreat_ends_at_rest;
   if (m.tilt) {

@@ -13,6 +13,7 @@
 
 #include "hump/io/input_error.hpp"
 #include "hump/io/result_json.hpp"
+#include "hump/plan/via_movement.hpp"
 
 namespace hump {
 
@@ -378,7 +379,7 @@ TimingResult Reader::timing(const Json& j, int dof) {
 PhaseResult Reader::phase(const Json& j, int dof) {
   require_object(j, "a phase object");
   const std::string name = string_at(j, "name");
-  const PhaseKind kind = enum_at<PhaseKind>(j, "kind", 5, [](PhaseKind k) { return to_string(k); });
+  const PhaseKind kind = enum_at<PhaseKind>(j, "kind", 6, [](PhaseKind k) { return to_string(k); });
   const double start_time = number_at(j, "start_time");
   const double T = number_at(j, "duration");
   if (!(T > 0.0)) {
@@ -423,6 +424,24 @@ PhaseResult Reader::phase(const Json& j, int dof) {
       wrong(b, "an object {\"q\", \"t_b\"} or null");
     }
   }
+  // A via phase's via-postures and times (older results have no "via" key: no via phases).
+  Eigen::MatrixXd via_q;
+  Eigen::VectorXd via_t;
+  {
+    const bool needs = kind == PhaseKind::kVia;
+    const bool has = j.contains("via") && !j.at("via").is_null();
+    if (needs && !has) {
+      At at(*this, std::string("via"));
+      wrong(j.contains("via") ? j.at("via") : j, "{\"q\", \"t\"} for a via phase");
+    }
+    if (has) {
+      const Json& v = key(j, "via");
+      At at(*this, std::string("via"));
+      require_object(v, "an object {\"q\", \"t\", \"pieces\"} or null");
+      via_t = vector_at(v, "t", -1);
+      via_q = columns_at(v, "q", dof, via_t.size());
+    }
+  }
   // The closed form, rebuilt as docs/result-format.md says.
   std::optional<Phase> phase;
   try {
@@ -432,6 +451,7 @@ PhaseResult Reader::phase(const Json& j, int dof) {
       case PhaseKind::kBackAndForth: phase = Phase::back_and_forth(start.q, *bounce, T); break;
       case PhaseKind::kApproach: phase = Phase::approach(start.q, target.q, T); break;
       case PhaseKind::kRetreat: phase = Phase::retreat(start.q, target.q, T); break;
+      case PhaseKind::kVia: phase = Phase::via(start, target, via_q, via_t, T); break;
     }
   } catch (const std::exception& e) {
     fail("cannot rebuild the " + std::string(to_string(kind)) + " closed form: " + e.what());
@@ -507,6 +527,10 @@ MovementResult Reader::movement(const Json& j, int dof) {
       m.failure_reason = string_at(f, "reason");
     }
   }
+  if (j.contains("strategy") && !j.at("strategy").is_null()) {
+    At at(*this, std::string("strategy"));
+    m.strategy = string(j.at("strategy"));
+  }
   m.solve_ms = number_at(j, "solve_ms");
   m.retreat_ends_at_rest = boolean_at(j, "retreat_ends_at_rest");
   if (j.contains("tilt") && !j.at("tilt").is_null()) {
@@ -541,6 +565,7 @@ MovementResult Reader::movement(const Json& j, int dof) {
       m.phases.push_back(phase(pj[i], dof));
     }
   }
+  if (m.ok && m.strategy.empty()) m.strategy = movement_strategy(m);  // written before it existed
   return m;
 }
 

@@ -161,14 +161,16 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
 
   // Summary of the movements.
   h << "<h2>Movements</h2>\n<table><tr><th class=\"l\">movement</th><th class=\"l\">type</th>"
-       "<th class=\"l\">status</th><th>duration (s)</th><th>NJS (L = path)</th><th>NJS (L = "
+       "<th class=\"l\">status</th><th class=\"l\">strategy³</th><th>duration (s)</th>"
+       "<th>NJS (L = path)</th><th>NJS (L = "
        "distance) / paper¹</th><th>NMU / paper</th><th>held object's largest tilt</th>"
     << (options.wall_clock ? "<th>solve ms / paper²</th>" : "") << "</tr>\n";
   for (const MovementResult& m : plan.movements) {
     const PaperMovement* pm = paper ? find_paper_movement(*paper, m.name) : nullptr;
     h << "<tr><td class=\"l\"><a href=\"#m-" << file_stem(m.name) << "\">" << xml_escape(m.name)
       << "</a></td><td class=\"l\">" << to_string(m.type) << "</td><td class=\"l\">"
-      << (m.ok ? "<span class=\"ok\">ok</span>" : "<span class=\"fail\">failed</span>") << "</td>";
+      << (m.ok ? "<span class=\"ok\">ok</span>" : "<span class=\"fail\">failed</span>") << "</td>"
+      << "<td class=\"l\">" << (m.ok ? xml_escape(m.strategy) : "—") << "</td>";
     if (m.ok)
       h << "<td>" << fixed(m.measures_all_phases.duration, 2) << "</td><td>"
         << fixed(m.measures.njs, 1) << "</td><td>" << fixed(m.measures.njs_chord, 1) << " / "
@@ -234,7 +236,11 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
       std::string phases;
       for (const PhaseResult& ph : m.phases)
         phases += (phases.empty() ? "" : ", ") + ph.name +
-                  (ph.bounce_used ? " (with a bounce posture)" : "");
+                  (ph.bounce_used ? " (with a bounce posture)" : "") +
+                  (ph.trajectory.kind() == PhaseKind::kVia
+                       ? " (through " + std::to_string(ph.trajectory.via_times().size()) +
+                             " via-postures)"
+                       : "");
       r.figures.push_back({stem + "_position.svg",
                            "Hand position during " + m.name + ": " + phases + ".",
                            detail::position_plot(s, "Hand position, " + m.name, t0, false)});
@@ -286,6 +292,9 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
        "<li>¹ The paper's NJS; the original planner used the straight start–goal distance "
        "for L (reference/human-likeness.md). ² The paper's solve times were measured on an "
        "Intel i7-4770 at 3.4 GHz, with an external modelling program called for every NLP.</li>"
+       "<li>³ How the transport was made: <code>direct</code> (22), <code>bounce</code> (a "
+       "bounce posture, (23)) or <code>via(k)</code>, the minimum-jerk movement through k "
+       "via-postures when no bounce posture clears (docs/via-postures.md).</li>"
        "<li>NMU: the paper's rule, a rise between adjacent speed extrema larger than 10 % of "
        "the peak speed counts one unit. LDLJ and SPARC: docs/metrics.md.</li></ul>\n";
   h << "</body></html>\n";

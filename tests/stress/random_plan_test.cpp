@@ -56,6 +56,7 @@ std::vector<std::string> independent_violations(const VerifyReport& report, std:
 // Paths of null values in the result document where a number belongs. Null is the writer's
 // spelling of NaN and infinity; it is legitimate only where docs/result-format.md says a
 // value may not apply: `failure` of a movement that succeeded, `bounce` of a direct phase,
+// `via` of a phase that is not a via movement, `strategy` of a failed movement,
 // `tilt` of a movement that keeps nothing upright, and the timing and measures of a movement without phases.
 void find_nulls(const nlohmann::json& j, const std::string& path, bool movement_without_phases,
                 std::vector<std::string>& out) {
@@ -69,7 +70,8 @@ void find_nulls(const nlohmann::json& j, const std::string& path, bool movement_
       find_nulls(j[i], path + "[" + std::to_string(i) + "]", movement_without_phases, out);
   if (!j.is_object()) return;
   for (const auto& [key, value] : j.items()) {
-    if (value.is_null() && (key == "failure" || key == "bounce" || key == "tilt")) continue;
+    if (value.is_null() && (key == "failure" || key == "bounce" || key == "tilt" || key == "via" ||
+                              key == "strategy")) continue;
     if (value.is_null() && movement_without_phases &&
         (key == "start_time" || key == "duration" || key == "measures" ||
          key == "measures_all_phases"))

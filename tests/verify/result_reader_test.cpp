@@ -115,6 +115,41 @@ TEST(ResultReader, ReadsBackThePlanItWasWrittenFrom) {
   }
 }
 
+// A via phase (docs/via-postures.md) and the movement's strategy survive the round trip: the
+// transport of the first movement replaced by a movement through two via-postures.
+TEST(ResultReader, ReadsBackAViaPhaseAndTheStrategy) {
+  const Fixture& f = fixture();
+  ASSERT_TRUE(f.plan.ok());
+  for (const MovementResult& m : f.plan.movements) EXPECT_FALSE(m.strategy.empty()) << m.name;
+  Plan plan = f.plan;
+  PhaseResult& ph = plan.movements[0].phases[0];
+  ASSERT_EQ(ph.name, "transport");
+  const JointState a = ph.trajectory.start_state(), b = ph.trajectory.end_state();
+  Eigen::MatrixXd vias(a.q.size(), 2);
+  vias.col(0) = a.q + 0.3 * (b.q - a.q) + Eigen::VectorXd::Constant(a.q.size(), 0.05);
+  vias.col(1) = a.q + 0.7 * (b.q - a.q) - Eigen::VectorXd::Constant(a.q.size(), 0.02);
+  ph.trajectory = Phase::via(a, b, vias, Eigen::Vector2d(0.3, 0.7), ph.trajectory.duration());
+  ph.samples = ph.trajectory.sample(ph.timing.steps);
+  plan.movements[0].strategy = "via(2)";
+  const ResultDocument doc = read_result_string(result_to_json(f.problem, plan), "via.json");
+  const MovementResult& m = doc.plan.movements[0];
+  EXPECT_EQ(m.strategy, "via(2)");
+  EXPECT_EQ(doc.plan.movements[1].strategy, f.plan.movements[1].strategy);
+  const Phase& y = m.phases[0].trajectory;
+  ASSERT_EQ(y.kind(), PhaseKind::kVia);
+  EXPECT_EQ(y.via_postures(), vias);
+  EXPECT_EQ(y.via_times(), Eigen::Vector2d(0.3, 0.7));
+  for (double u : {0.0, 0.2, 0.3, 0.45, 0.7, 0.9, 1.0}) {
+    const JointSample sx = ph.trajectory.evaluate(u * y.duration()), sy = y.evaluate(u * y.duration());
+    EXPECT_LT((sx.q - sy.q).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((sx.qdd - sy.qdd).cwiseAbs().maxCoeff(), 1e-10);
+  }
+  // A via phase without its via-postures is refused.
+  json j = json::parse(result_to_json(f.problem, plan));
+  j["movements"][0]["phases"][0]["via"] = nullptr;
+  EXPECT_NE(std::string(read_error(j.dump()).what()).find("via"), std::string::npos);
+}
+
 TEST(ResultReader, IgnoresKeysItDoesNotKnow) {
   json j = json::parse(fixture().text);
   j["model"] = {{"links", json::array({1, 2, 3})}};

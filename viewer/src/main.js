@@ -249,6 +249,7 @@ class App {
       ['movement', `${mi}: ${m.name} (${m.type})`],
       ['status', m.status === 'ok' ? 'ok' : 'failed'],
     ];
+    if (m.strategy) rows.push(['strategy', m.strategy]);
     if (m.status !== 'ok') {
       const f = m.failure || {};
       rows.push(['failed in', [f.phase, f.nlp].filter(Boolean).join(' · ') || '—'],
@@ -257,7 +258,7 @@ class App {
     if (seg) {
       const speed = palmSpeed(this.result.model, state.q, state.qd);
       rows.push(
-        ['phase', `${seg.name} (${seg.data.kind}${seg.data.bounce_used ? ', bounce' : ''})`],
+        ['phase', `${seg.name} (${seg.data.kind}${seg.data.bounce_used ? ', bounce' : ''}${seg.data.via ? `, ${seg.data.via.t.length} via-postures` : ''})`],
         ['phase time', `${(t - seg.start).toFixed(2)} / ${seg.data.duration.toFixed(2)} s`],
         ['hand speed', `${speed.toFixed(3)} m/s`],
         ['holding', held.length ? held.join(', ') : '—'],

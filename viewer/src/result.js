@@ -173,7 +173,7 @@ function checkScene(scene, c) {
 function checkPhase(ph, p, dof, c) {
   c.object(ph, p);
   c.string(ph.name, `${p}.name`);
-  if (!['direct', 'composite', 'back_and_forth', 'approach', 'retreat'].includes(ph.kind))
+  if (!['direct', 'composite', 'back_and_forth', 'approach', 'retreat', 'via'].includes(ph.kind))
     c.fail(`${p}.kind`, describe(ph.kind), 'a phase kind (direct, composite, …)');
   c.number(ph.start_time, `${p}.start_time`);
   if (!(c.number(ph.duration, `${p}.duration`) > 0))
@@ -184,6 +184,13 @@ function checkPhase(ph, p, dof, c) {
     c.object(ph.bounce, `${p}.bounce`);
     c.numbers(ph.bounce.q, `${p}.bounce.q`, dof);
     c.number(ph.bounce.t_b, `${p}.bounce.t_b`);
+  }
+  if (ph.kind === 'via') {
+    c.object(ph.via, `${p}.via`);
+    const k = c.numbers(ph.via.t, `${p}.via.t`).length;
+    c.array(ph.via.pieces, `${p}.via.pieces`, k + 1).forEach((piece, s) =>
+      c.array(piece, `${p}.via.pieces[${s}]`, dof).forEach((cs, j) =>
+        c.numbers(cs, `${p}.via.pieces[${s}][${j}]`, 6)));
   }
   const s = c.object(ph.samples, `${p}.samples`);
   const count = c.numbers(s.t, `${p}.samples.t`).length;

@@ -68,11 +68,20 @@ function quinticCoefficients(phase) {
         c[4][k] = (5 / 3) * delta;
         c[5][k] = (-2 / 3) * delta;
         break;
+      case 'via':  // evaluated from its pieces (viaPieces)
+        break;
       default:
         throw new Error(`unknown phase kind "${phase.kind}"`);
     }
   }
   return c;
+}
+
+// A via phase's quintic pieces as written (docs/result-format.md): piece s spans τ ∈
+// [knots[s], knots[s+1]], coefficients c[joint][j] of x^j with x the piece's own 0…1.
+function viaPieces(phase) {
+  const knots = [0, ...phase.via.t, 1];
+  return { knots, pieces: phase.via.pieces };
 }
 
 /** A phase of the result as a function of its own time t ∈ [0, duration] (s). */
@@ -81,6 +90,7 @@ export class PhaseFunction {
     this.kind = phase.kind;
     this.T = phase.duration;
     this.coeffs = quinticCoefficients(phase);
+    this.via = this.kind === 'via' ? viaPieces(phase) : null;
     this.bounce = phase.bounce && (this.kind === 'composite' || this.kind === 'back_and_forth')
       ? { tb: phase.bounce.t_b, A: phase.bounce.q.map((b, k) => b - phase.start_state.q[k]) }
       : null;
@@ -90,6 +100,7 @@ export class PhaseFunction {
   evaluate(t) {
     const T = this.T;
     const tau = Math.min(1, Math.max(0, t / T));
+    if (this.via) return this.evaluateVia(tau);
     const t2 = tau * tau, t3 = t2 * tau, t4 = t3 * tau, t5 = t4 * tau;
     const p0 = [1, tau, t2, t3, t4, t5];
     const p1 = [0, 1, 2 * tau, 3 * t2, 4 * t3, 5 * t4];
@@ -116,6 +127,25 @@ export class PhaseFunction {
       q[k] = x;
       qd[k] = v / T;
       qdd[k] = a / (T * T);
+    }
+    return { q, qd, qdd };
+  }
+
+  evaluateVia(tau) {
+    const { knots, pieces } = this.via;
+    let s = 0;
+    while (s < pieces.length - 1 && tau > knots[s + 1]) ++s;
+    const h = (knots[s + 1] - knots[s]) * this.T;
+    const x = Math.min(1, Math.max(0, (tau - knots[s]) / (knots[s + 1] - knots[s])));
+    const q = [], qd = [], qdd = [];
+    for (const c of pieces[s]) {
+      let p = 0, v = 0, a = 0;
+      for (let j = 5; j >= 0; --j) p = p * x + c[j];
+      for (let j = 5; j >= 1; --j) v = v * x + j * c[j];
+      for (let j = 5; j >= 2; --j) a = a * x + j * (j - 1) * c[j];
+      q.push(p);
+      qd.push(v / h);
+      qdd.push(a / (h * h));
     }
     return { q, qd, qdd };
   }

@@ -132,3 +132,27 @@ test('a failed movement takes no time and holds the last planned posture at rest
     assert.deepEqual(empty.range(0), [0, 0]);
     assert.deepEqual(empty.at(0, 0).q, result.start_posture);
   });
+
+test('a via phase is evaluated from its pieces, with time derivatives', () => {
+  // Two joints, knots 0, 0.4, 1; arbitrary coefficients (the C++ writes the solved ones).
+  const pieces = [
+    [[0.1, 0.2, -0.3, 0.4, 0.05, -0.02], [1, 0, 0.5, 0, 0, 0]],
+    [[0.43, -0.1, 0.2, 0.3, -0.4, 0.1], [1.5, 1, 0, 0, 0, 0]],
+  ];
+  const phase = { kind: 'via', duration: 2.5, via: { t: [0.4], pieces },
+    start_state: { q: [0.1, 1], qd: [0, 0], qdd: [0, 0] }, target_state: { q: [0, 0], qd: [0, 0], qdd: [0, 0] } };
+  const fn = new PhaseFunction(phase);
+  const poly = (c, x) => c.reduce((s, a, j) => s + a * x ** j, 0);
+  assert.ok(Math.abs(fn.evaluate(0).q[0] - 0.1) < 1e-15);
+  assert.ok(Math.abs(fn.evaluate(0.25 * 2.5).q[1] - poly(pieces[0][1], 0.25 / 0.4)) < 1e-12);
+  assert.ok(Math.abs(fn.evaluate(0.7 * 2.5).q[0] - poly(pieces[1][0], 0.5)) < 1e-12);
+  const h = 1e-6;
+  for (const tau of [0.2, 0.7]) {
+    const t = tau * 2.5;
+    const a = fn.evaluate(t - h), b = fn.evaluate(t + h), m = fn.evaluate(t);
+    for (let k = 0; k < 2; ++k) {
+      assert.ok(Math.abs((b.q[k] - a.q[k]) / (2 * h) - m.qd[k]) < 1e-6, `qd at ${tau}`);
+      assert.ok(Math.abs((b.qd[k] - a.qd[k]) / (2 * h) - m.qdd[k]) < 1e-5, `qdd at ${tau}`);
+    }
+  }
+});
