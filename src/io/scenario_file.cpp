@@ -56,7 +56,7 @@ const std::vector<std::string_view> kSettingsKeys = {"lambda",
                                                      "preshape_extra",
                                                      "grip_width_ratio",
                                                      "handoff_overshoot",
-                                                     "hand_over_at_end",
+                                                     "hand_over_at_end", "via_postures",
                                                      "dense_check_factor",
                                                      "target_solver",
                                                      "bounce_solver"};
@@ -368,6 +368,7 @@ PlannerSettings read_settings(const YamlNode& node, const RobotModel& robot) {
   s.handoff_overshoot =
       node.number_or("handoff_overshoot", kNonNegativeAngleSpec, s.handoff_overshoot);
   s.hand_over_at_end = node.boolean_or("hand_over_at_end", s.hand_over_at_end);
+  s.via_postures = node.boolean_or("via_postures", s.via_postures);
   if (const std::optional<YamlNode> v = node.find("dense_check_factor"))
     s.dense_check_factor = read_int(*v, 10, 1000);
   if (const std::optional<YamlNode> v = node.find("target_solver"))
