@@ -23,6 +23,9 @@ struct Context {
   double transport_margin = 0.0;
   /// The task's NLP answers by their inputs (never null in plan_task).
   NlpMemo* memo = nullptr;
+  /// The bounce has failed for this movement: a colliding direct transport goes through
+  /// via-postures instead (plan_movement_with_margins).
+  bool via = false;
 };
 
 // A failure of the current movement, recorded where it happened.
