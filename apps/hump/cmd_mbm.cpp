@@ -6,6 +6,7 @@
 // invalid input, 1 on I/O errors.
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -126,10 +127,21 @@ int run_mbm_command(const MbmArgs& args) {
   std::map<std::string, int> remaining;
   for (const MbmProblemFiles& p : problems) ++remaining[p.scene];
   std::map<std::pair<std::string, std::string>, std::vector<MbmRecord>> by_cell;
+  // What is done so far, written after every scene: a long run that stops keeps its scenes.
+  MbmResult partial;
+  partial.robot = robot.name;
+  partial.options = o;
+  partial.machine = machine_info();
+  partial.machine.command_line = "hump mbm " + args.robot_dir + " (partial)";
+  const auto t0 = std::chrono::steady_clock::now();
   MbmResult result = run_mbm(robot, problems, o, [&](const MbmProblemFiles& p,
                                                       const std::vector<MbmRecord>& records) {
     for (const MbmRecord& r : records) by_cell[{r.scene, r.planner}].push_back(r);
+    partial.records.insert(partial.records.end(), records.begin(), records.end());
     if (--remaining[p.scene] > 0) return;
+    partial.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    write_file_atomically((std::filesystem::path(out) / "mbm.json").string(), mbm_json(partial));
+    write_file_atomically((std::filesystem::path(out) / "mbm.md").string(), mbm_markdown(partial));
     for (const std::string& planner : o.planners) {
       const auto& cell = by_cell[{p.scene, planner}];
       int ok = 0, clean = 0;

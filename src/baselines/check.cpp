@@ -74,14 +74,15 @@ std::pair<std::string, std::string> obstacle_of(const TrueGeometry& g, const Geo
 
 // One sample's pair distances into the rows by obstacle (pairs `skip` says are not rows).
 template <class Skip>
-void add_distances(TrueGeometry& g, const std::vector<int>& pairs, double t,
+void add_distances(TrueGeometry& g, const std::vector<int>& pairs, double t, double exact_below,
                    std::map<std::string, BaselineDistance>& rows, Skip skip) {
   for (int i : pairs) {
     if (skip(i)) continue;
     const auto [key, part] = obstacle_of(g, g.pair(i));
     BaselineDistance& bd = rows[key];
     if (bd.obstacle.empty()) bd.obstacle = key;
-    const double d = g.pair_distance(i, bd.distance);  // a bound above bd: not closer
+    // A bound above min(bd, exact_below): not closer than the row, or not near.
+    const double d = g.pair_distance(i, std::min(bd.distance, exact_below));
     if (d < bd.distance) bd = {key, d, part, t};
   }
 }
@@ -115,7 +116,7 @@ BaselineCheck check_baseline_trajectory(const RobotModel& robot, TrueGeometry& g
   for (int j = 0; j < s.samples(); ++j) {
     const Eigen::VectorXd q = s.q.col(j);
     geometry.set_posture(q);
-    add_distances(geometry, pairs, s.t[j], rows, [](int) { return false; });
+    add_distances(geometry, pairs, s.t[j], o.exact_below, rows, [](int) { return false; });
     limits.add(robot, q, s.qd.col(j), s.qdd.col(j), s.t[j], o, check);
   }
   report_distances(rows, o, check);
@@ -248,7 +249,8 @@ BaselineCheck check_baseline_result(const Problem& problem, int movement,
           b.other = rec.other;
         }
       }
-      add_distances(g, cs.active_pairs(), t, rows, [&](int i) { return contact(i) >= 0 || g.pair_is_grasp(i); });
+      add_distances(g, cs.active_pairs(), t, o.exact_below, rows,
+                    [&](int i) { return contact(i) >= 0 || g.pair_is_grasp(i); });
     }
 
     // The phase's end: the palm pose and the hand the task asks for.

@@ -187,6 +187,7 @@ BenchRun baseline_run(const Problem& problem, const Kinematics& kin, int movemen
   // In the movement's scene state (what is held, what was placed), as hump verify does.
   BaselineCheckOptions check;
   check.sample_period = options.check_period;
+  check.exact_below = options.verify_exact_below;
   const BaselineCheck c = check_baseline_result(problem, movement, r, check);
   RunCheck rc;
   rc.clean = c.clean();

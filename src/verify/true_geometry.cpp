@@ -271,6 +271,12 @@ struct TrueGeometry::Impl {
   std::vector<bool> support;
   std::vector<Eigen::Isometry3d> X_WO;  // objects' world poses when not held
   std::vector<GeometryPair> pairs;
+  // Each pair's last exact positive distance and the two parts' poses then (see pair_distance).
+  struct Measured {
+    double distance = -1.0;  // < 0: none
+    fcl::Transform3d X_a, X_b;
+  };
+  std::vector<Measured> measured;
   int held = -1;
   Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
   int palm_part = -1;
@@ -534,18 +540,34 @@ bool TrueGeometry::pair_is_grasp(int i) const {
 }
 
 double TrueGeometry::pair_distance(int i, double skip_above, DistanceRecord* record) {
-  const Impl& m = *impl_;
+  Impl& m = *impl_;
   const GeometryPair& pr = m.pairs.at(i);
   const Part& a = m.part_a(pr);
   const Part& b = m.part_b(pr);
-  const double lb = lower_bound(a, b);
+  double lb = lower_bound(a, b);
   if (lb > skip_above) return lb;
+  // Since its last exact distance d, no point of a rigid part has moved more than
+  // |Δt| + θ·reach (θ the rotation's angle, reach the farthest point from its frame's origin),
+  // so the pair is at least d − that − the other's: near poses need no new query.
+  m.measured.resize(m.pairs.size());
+  Impl::Measured& last = m.measured[static_cast<std::size_t>(i)];
+  const auto moved = [](const Part& p, const fcl::Transform3d& then) {
+    const double c = std::clamp(((p.X_W.linear() * then.linear().transpose()).trace() - 1.0) / 2.0, -1.0, 1.0);
+    const double angle = std::acos(c) + 1e-7;  // acos loses ~1e-8 rad near 1
+    return (p.X_W.translation() - then.translation()).norm() +
+           angle * (p.bound_center.norm() + p.bound_radius);
+  };
+  if (last.distance > 0.0 && a.type != ShapeType::kCapsule && b.type != ShapeType::kCapsule) {
+    lb = std::max(lb, last.distance - moved(a, last.X_a) - moved(b, last.X_b));
+    if (lb > skip_above) return lb;
+  }
   Eigen::Vector3d pa = Eigen::Vector3d::Zero(), pb = Eigen::Vector3d::Zero();
   double d = 0.0;
   bool exact = true;
   try {
     d = fcl_distance(a.geometry.get(), a.X_W, b.geometry.get(), b.X_W, record ? &pa : nullptr,
                      record ? &pb : nullptr);
+    last = {d, a.X_W, b.X_W};
     if (d < 0.0) d = -m.overlap_depth(a, b, exact);
   } catch (const std::exception& e) {
     throw std::runtime_error("TrueGeometry: FCL failed on " + describe(a) + " and " +

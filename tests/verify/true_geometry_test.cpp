@@ -3,11 +3,13 @@
 // box–box), the lower bounds used to skip pairs, the pair rules, and the carried object.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
+#include "hump/io/urdf_robot.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/verify/true_geometry.hpp"
 
@@ -275,6 +277,44 @@ TEST(TrueGeometryQueries, LowerBoundsNeverExceedTheDistanceAndQueriesAgree) {
     EXPECT_EQ(g.collision_free(q, 0.0), d >= 0.0);
     EXPECT_EQ(g.collision_free(q, 0.03), d >= 0.03);
   }
+}
+
+// A pair measured at one posture is bounded at the next by how far its parts moved since: on a
+// random walk of a URDF robot (meshes and primitives) with small steps and jumps, every answer
+// is below the exact distance (measured by a second geometry without that history), and equal
+// to it wherever it is not above the skip bound.
+TEST(TrueGeometryQueries, BoundsFromAnEarlierMeasureNeverExceedTheDistance) {
+  UrdfRobotOptions o;
+  o.urdf = std::string(HUMP_SOURCE_DIR) + "/tests/io/data/urdf_minimal.urdf";
+  o.srdf = std::string(HUMP_SOURCE_DIR) + "/tests/io/data/urdf_minimal.srdf";
+  const RobotModel robot = read_urdf_robot(o);
+  Scene scene;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(0.3, 0.2, 1.3);
+  scene.objects.push_back(make_object("box", Box{Eigen::Vector3d(0.1, 0.3, 0.2)}, X));
+  X.translation() = Eigen::Vector3d(-0.2, 0.3, 1.4);
+  scene.objects.push_back(make_object("can", Cylinder{0.04, 0.2}, X));
+  TrueGeometry walked(robot, scene), fresh(robot, scene);
+  std::mt19937 rng(test::property_seed(23));
+  std::uniform_real_distribution<double> step(-0.03, 0.03), skip(-0.05, 0.3), u(0.0, 1.0);
+  Eigen::VectorXd q = test::random_posture(robot, rng);
+  int bounded = 0;
+  for (int c = 0; c < test::property_cases(2000); ++c) {
+    if (u(rng) < 0.05) q = test::random_posture(robot, rng);  // a jump
+    for (int j = 0; j < robot.arm_dof(); ++j)
+      q[j] = std::clamp(q[j] + step(rng), robot.q_min[j], robot.q_max[j]);
+    walked.set_posture(q);
+    fresh.set_posture(q);
+    for (int i = 0; i < walked.pair_count(); ++i) {
+      const double exact = fresh.pair_distance(i);
+      const double s = skip(rng);
+      const double d = walked.pair_distance(i, s);
+      ASSERT_LE(d, exact + 1e-9) << "case " << c << ", " << walked.pair(i).a_name << " / " << walked.pair(i).b_name;
+      if (d <= s) ASSERT_NEAR(d, exact, 1e-12) << "case " << c;
+      else bounded += d < exact - 1e-9 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(bounded, 0);  // the bounds were used
 }
 
 TEST(TrueGeometryHeld, ACarriedObjectMovesWithThePalmAndStaysWhereItIsReleased) {

@@ -128,6 +128,9 @@ struct BaselineCheckOptions {
   /// contact_zone; the check widens it by contact_depth_slack (how far the palm moves between
   /// the planner's checked states there).
   double contact_zone = 0.03;
+  /// m: distances are exact below this; a pair farther apart is bounded, not measured (as
+  /// VerifyOptions::exact_below: the verdict is the same while it exceeds distance_tolerance).
+  double exact_below = std::numeric_limits<double>::infinity();
   /// Largest palm pose error at the end of a phase, added to the scenario's
   /// position_tolerance (m) and orientation_tolerance; largest hand joint error (rad).
   double pose_slack = 1e-6;
