@@ -91,6 +91,10 @@ Problem make_mbm_problem(RobotModel robot, const MbmScene& scene, const MbmReque
   p.start_posture = posture_from(p.robot, request.start, request_file, "start_state.joint_state");
   const Eigen::VectorXd q_goal =
       posture_from(p.robot, request.goal, request_file, "goal_constraints[0].joint_constraints");
+  // The benchmark's start and goal are free of self-collision on the meshes: where the
+  // spheres say otherwise, they are wrong (the UR5's forearm and wrist spheres at its goals).
+  p.robot.shapes.clear_postures.push_back(p.start_posture);
+  if (goal == MbmGoal::kJoints) p.robot.shapes.clear_postures.push_back(q_goal);
   MovementSpec move;
   move.name = "goal";
   move.type = MovementType::kMove;

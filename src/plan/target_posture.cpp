@@ -71,23 +71,29 @@ double elapsed_ms(std::chrono::steady_clock::time_point since) {
 
 // A URDF robot's self pairs: every sphere of one link of a pair against every sphere of the
 // other, and what the hand holds (spheres from robot_spheres on) against every link off the
-// hand. Two spheres that overlap at the home posture are left out: sphere models of links a
-// joint or two apart often do (the UR5's wrist_2_link and its force sensor), where the true
-// shapes keep clear; verify checks those pairs on the true shapes.
+// hand. Two spheres that overlap at the home posture, or at a posture of
+// shapes.clear_postures, are left out: sphere models of links a joint or two apart often do
+// (the UR5's wrist_2_link and its force sensor), where the true shapes keep clear; verify
+// checks those pairs on the true shapes.
 void add_self_pairs(const RobotModel& robot, const Kinematics& kin, ClearanceSet& set,
                     int robot_spheres, int total, double clearance) {
-  KinematicsData home = kin.make_data();
-  kin.forward(robot.home, home);
+  // The sphere centres at home and at every posture known clear of self-collision.
+  std::vector<KinematicsData> clear;
+  kin.forward(robot.home, clear.emplace_back(kin.make_data()));
+  for (const Eigen::VectorXd& q : robot.shapes.clear_postures)
+    if (q.size() == robot.dof()) kin.forward(q, clear.emplace_back(kin.make_data()));
   const std::vector<CollisionSphere>& spheres = set.spheres();
-  auto overlap_at_home = [&](int s, int t) {
-    return (sphere_center(home, spheres[s]) - sphere_center(home, spheres[t])).norm() <
-           spheres[s].radius + spheres[t].radius + clearance;
+  auto overlap_where_clear = [&](int s, int t) {
+    return std::any_of(clear.begin(), clear.end(), [&](const KinematicsData& d) {
+      return (sphere_center(d, spheres[s]) - sphere_center(d, spheres[t])).norm() <
+             spheres[s].radius + spheres[t].radius + clearance;
+    });
   };
   for (const auto& [first, second] : robot.shapes.self_pairs)
     for (int s = 0; s < robot_spheres; ++s) {
       if (spheres[s].link != first) continue;
       for (int t = 0; t < robot_spheres; ++t) {
-        if (spheres[t].link != second || overlap_at_home(s, t)) continue;
+        if (spheres[t].link != second || overlap_where_clear(s, t)) continue;
         ClearancePair pair{s, 0, clearance};
         pair.other_sphere = t;
         set.add_pair(pair);

@@ -3,6 +3,7 @@
 // names map, goals as poses reach the goal posture's hand pose; and a small run of `run_mbm`.
 // Skipped, saying where to get the data, when it is not on this machine.
 #include <gtest/gtest.h>
+#include "hump/plan/target_posture.hpp"
 
 #include <filesystem>
 
@@ -87,6 +88,45 @@ TEST(MbmProblems, AGoalOutsideTheJointLimitsIsAnInputError) {
   EXPECT_THROW(make_mbm_problem(robot, read_mbm_scene(f.scene_file), request, MbmGoal::kJoints,
                                 f.request_file),
                InputError);
+}
+
+// A benchmark's start and goal are free of self-collision on the meshes; the UR5's spherized
+// forearm and wrist spheres overlap at some goals (5 of its 350: bookshelf_small 9, 22, 30 by
+// 3.4–6.6 mm, bookshelf_tall 18 and 24). Those sphere pairs are
+// left out of the planner's self pairs: at the start and the goal every self pair is clear.
+TEST(MbmProblems, SelfPairsOverlappingAtTheStartOrGoalAreLeftOut) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/ur5");
+  const auto self_minimum = [](const Problem& p, const Eigen::VectorXd& q) {
+    const ClearanceSet set = make_target_clearances(p.robot, p.scene, {}, p.settings);
+    const Kinematics kin(p.robot);
+    KinematicsData d = kin.make_data();
+    kin.forward(q, d);
+    Eigen::VectorXd g(set.size());
+    set.evaluate(d, g);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < set.size(); ++k)
+      if (set.pairs()[static_cast<std::size_t>(k)].self()) lowest = std::min(lowest, g[k]);
+    return lowest;
+  };
+  bool overlapping_without = false;
+  for (int number : {8, 9, 22}) {
+    const MbmProblemFiles f = list_mbm_problems(dir + "/ur5", {"bookshelf_small"}, number, number).at(0);
+    const MbmRequest request = read_mbm_request(f.request_file);
+    Problem p = make_mbm_problem(robot, read_mbm_scene(f.scene_file), request, MbmGoal::kJoints,
+                                 f.request_file, 0.0);
+    ASSERT_EQ(p.robot.shapes.clear_postures.size(), 2u);
+    const Eigen::VectorXd goal = p.robot.shapes.clear_postures[1];
+    EXPECT_TRUE(goal.isApprox(*p.task[0].posture));
+    EXPECT_GE(self_minimum(p, p.start_posture), 0.0) << f.number;
+    EXPECT_GE(self_minimum(p, goal), 0.0) << f.number;
+    p.robot.shapes.clear_postures.clear();
+    overlapping_without = overlapping_without || self_minimum(p, goal) < 0.0;
+    const Problem pose = make_mbm_problem(robot, read_mbm_scene(f.scene_file), request,
+                                          MbmGoal::kPose, f.request_file, 0.0);
+    EXPECT_EQ(pose.robot.shapes.clear_postures.size(), 1u);  // the goal posture is the NLP's
+  }
+  EXPECT_TRUE(overlapping_without) << "no goal of these problems overlaps its own spheres any more";
 }
 
 TEST(MbmRun, EveryRecordIsComplete) {

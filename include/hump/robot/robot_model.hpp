@@ -128,6 +128,10 @@ struct LinkShapes {
   std::vector<LinkSphere> spheres;
   std::vector<LinkGeometry> geometry;
   std::vector<std::pair<std::string, std::string>> self_pairs;
+  /// Postures known free of self-collision on the true shapes, besides `home` (a benchmark's
+  /// start and goal): two spheres of a self pair that overlap at one of them overlap by the
+  /// spheres' error, and the planner leaves that sphere pair out (verify checks the shapes).
+  std::vector<Eigen::VectorXd> clear_postures;
 };
 
 /// The hand at the end of the arm.
