@@ -129,6 +129,21 @@ TEST(MbmProblems, SelfPairsOverlappingAtTheStartOrGoalAreLeftOut) {
   EXPECT_TRUE(overlapping_without) << "no goal of these problems overlaps its own spheres any more";
 }
 
+// UR5 bookshelf_small 2: the bounce cannot clear the forearm of the wrist, and no guide path
+// tree grows with its 10 mm margin (everything near the start is closer); without the margin
+// one does, and the movement through via-postures is clean on the meshes.
+TEST(MbmRun, AGuidePathThatCannotGrowWithItsMarginIsSearchedWithout) {
+  REQUIRE_MBM_DATA(dir);
+  const RobotModel robot = read_mbm_robot(dir + "/ur5");
+  MbmOptions o;
+  o.planners = {"hump"};
+  o.check_period = 0.005;
+  const MbmResult r = run_mbm(robot, list_mbm_problems(dir + "/ur5", {"bookshelf_small"}, 2, 2), o);
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_TRUE(r.records[0].success) << r.records[0].failure;
+  EXPECT_TRUE(r.records[0].clean);
+}
+
 TEST(MbmRun, EveryRecordIsComplete) {
   REQUIRE_MBM_DATA(dir);
   const RobotModel robot = read_mbm_robot(dir + "/panda");
