@@ -205,8 +205,10 @@ GuidePath find_guide_path(const Kinematics& kin, const ClearanceSet& clearances,
     out.message = std::move(why);
     return out;
   };
-  if (s.slack(start) < 0.0) return finish("the start posture is not clear of the obstacles");
-  if (s.slack(goal) < 0.0) return finish("the goal posture is not clear of the obstacles");
+  const bool start_clear = s.slack(start) >= 0.0, goal_clear = start_clear && s.slack(goal) >= 0.0;
+  out.blocked_end = !goal_clear;
+  if (!start_clear) return finish("the start posture is not clear of the obstacles");
+  if (!goal_clear) return finish("the goal posture is not clear of the obstacles");
   Tree trees[2];
   trees[0].add(start, -1);
   trees[1].add(goal, -1);

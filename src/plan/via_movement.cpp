@@ -67,7 +67,7 @@ ViaResult plan_via_movement(const ViaRequest& r) {
   ViaResult out;
   const Eigen::VectorXd lo = r.q_min.array() + r.limit_margin, hi = r.q_max.array() - r.limit_margin;
   out.guide = find_guide_path(*r.kin, *r.clearances, lo, hi, r.start.q, r.target.q, r.guide);
-  if (!out.guide && r.guide.margin > 0.0) {
+  if (!out.guide && !out.guide.blocked_end && r.guide.margin > 0.0) {
     // Where everything near the start or the goal is closer than the margin (a wrist folded
     // along the forearm), no tree grows with it: the path with the clearances alone.
     GuidePathOptions tight = r.guide;

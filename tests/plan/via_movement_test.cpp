@@ -128,6 +128,19 @@ TEST(GuidePath, FailsWithinItsWorkLimitWhenTheGoalIsWalledIn) {
                                       p.start_posture, goal_posture(p), small);
   EXPECT_FALSE(g);
   EXPECT_NE(g.message.find("goal posture"), std::string::npos) << g.message;
+  EXPECT_TRUE(g.blocked_end);  // no margin frees it: plan_via_movement does not search again
+  ViaRequest r;
+  r.kin = &kin;
+  const ClearanceSet cs = clearances_of(p);
+  r.clearances = &cs;
+  r.q_min = p.robot.q_min;
+  r.q_max = p.robot.q_max;
+  r.start = JointState::at_rest(p.start_posture);
+  r.target = JointState::at_rest(goal_posture(p));
+  r.timing = planner_timing_options(p.robot, p.settings);
+  const ViaResult v = plan_via_movement(r);
+  EXPECT_FALSE(v);
+  EXPECT_EQ(v.message.find("without the margin"), std::string::npos) << v.message;
 }
 
 TEST(ViaMovement, GoesRoundTheWallThroughViaPosturesAndPassesTheDenseCheck) {

@@ -38,6 +38,8 @@ struct GuidePath {
   /// smallest clearance of the pairs, or 5 mm if that is smaller or there is none).
   double resolution = 0.0;
   std::string message;     ///< why not, when !ok
+  /// !ok because the start or the goal itself is not clear (no margin changes that).
+  bool blocked_end = false;
   explicit operator bool() const { return ok; }
 };
 
