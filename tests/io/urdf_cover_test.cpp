@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <random>
 
 #include "../support/property_env.hpp"
@@ -82,6 +83,22 @@ Eigen::Vector3d primitive_point(const LinkGeometry& g, std::mt19937& rng, bool s
   }
   return Eigen::Vector3d::Zero();
 }
+
+// The URDF and SRDF of a MotionBenchMaker robot, or nothing (the test skips) without the data.
+std::optional<UrdfRobotOptions> mbm_urdf(const std::string& robot) {
+  UrdfRobotOptions o;
+  o.urdf = mbm_dir() + "/" + robot + "/" + robot + ".urdf";
+  o.srdf = mbm_dir() + "/" + robot + "/" + robot + ".srdf";
+  if (!fs::is_regular_file(o.urdf)) return std::nullopt;
+  return o;
+}
+#define MBM_URDF_OR_SKIP(o, robot)                                                              \
+  const std::optional<UrdfRobotOptions> found_##o = mbm_urdf(robot);                           \
+  if (!found_##o)                                                                              \
+    GTEST_SKIP() << "no MotionBenchMaker " << robot << " in " << mbm_dir()                     \
+                 << " (set HUMP_MBM_DIR; the files are VAMP's repository, resources/" << robot \
+                 << "/)";                                                                      \
+  UrdfRobotOptions o = *found_##o
 
 // Every shape of the robot inside its link's spheres; at most `budget` spheres per link.
 void check_robot_cover(const RobotModel& m, int budget, int per_triangle, unsigned seed) {
@@ -180,12 +197,7 @@ TEST(SphereCover, MinimalRobotIsCovered) {
 }
 
 void check_mbm(const std::string& robot) {
-  UrdfRobotOptions o;
-  o.urdf = mbm_dir() + "/" + robot + "/" + robot + ".urdf";
-  o.srdf = mbm_dir() + "/" + robot + "/" + robot + ".srdf";
-  if (!fs::is_regular_file(o.urdf))
-    GTEST_SKIP() << "no MotionBenchMaker " << robot << " in " << mbm_dir()
-                 << " (set HUMP_MBM_DIR; the files are VAMP's repository, resources/" << robot << "/)";
+  MBM_URDF_OR_SKIP(o, robot);
   for (int budget : {8, 32}) {
     o.sphere_budget = budget;
     const RobotModel m = read_urdf_robot(o);
@@ -274,12 +286,7 @@ TEST(SphereGrowth, ALinkWithoutSpheresGetsACover) {
 
 // The spherized URDFs' spheres leave parts of the meshes outside; grown, they hold them all.
 void check_mbm_grown(const std::string& robot) {
-  UrdfRobotOptions o;
-  o.urdf = mbm_dir() + "/" + robot + "/" + robot + ".urdf";
-  o.srdf = mbm_dir() + "/" + robot + "/" + robot + ".srdf";
-  if (!fs::is_regular_file(o.urdf))
-    GTEST_SKIP() << "no MotionBenchMaker " << robot << " in " << mbm_dir()
-                 << " (set HUMP_MBM_DIR; the files are VAMP's repository, resources/" << robot << "/)";
+  MBM_URDF_OR_SKIP(o, robot);
   o.grow_spheres = false;
   const RobotModel raw = read_urdf_robot_spherized(o, mbm_dir() + "/" + robot + "/" + robot + "_spherized.urdf");
   RobotModel grown = raw;

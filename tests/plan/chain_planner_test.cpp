@@ -14,20 +14,8 @@
 namespace hump {
 namespace {
 
-Problem chain_problem() {
-  Problem p;
-  p.robot = test::chain_arm();
-  p.start_posture = Eigen::VectorXd::Zero(p.robot.dof());
-  p.start_posture << 0.3, -0.6, 1.6, -1.0, 0.0, 0.0;
-  p.source = "chain_planner_test";
-  return p;
-}
-
-Eigen::VectorXd goal_posture(const Problem& p) {
-  Eigen::VectorXd q = p.start_posture;
-  q[0] = -1.3;
-  return q;
-}
+Problem chain_problem() { return test::chain_problem("chain_planner_test"); }
+Eigen::VectorXd goal_posture(const Problem& p) { return test::chain_goal_posture(p); }
 
 // A box where the direct movement's hand passes half-way (the direct movement interpolates
 // the joints, so half-way is the mean posture's palm).

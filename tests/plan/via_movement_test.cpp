@@ -19,20 +19,8 @@
 namespace hump {
 namespace {
 
-Problem chain_problem() {
-  Problem p;
-  p.robot = test::chain_arm();
-  p.start_posture = Eigen::VectorXd::Zero(p.robot.dof());
-  p.start_posture << 0.3, -0.6, 1.6, -1.0, 0.0, 0.0;
-  p.source = "via_movement_test";
-  return p;
-}
-
-Eigen::VectorXd goal_posture(const Problem& p) {
-  Eigen::VectorXd q = p.start_posture;
-  q[0] = -1.3;
-  return q;
-}
+Problem chain_problem() { return test::chain_problem("via_movement_test"); }
+Eigen::VectorXd goal_posture(const Problem& p) { return test::chain_goal_posture(p); }
 
 // A thin wall standing where the palm passes half-way along the direct movement, tall enough
 // that the hand must go over or round it.

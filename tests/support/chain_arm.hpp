@@ -6,6 +6,9 @@
 #include <Eigen/Geometry>
 #include <numbers>
 
+#include <string>
+
+#include "hump/plan/problem.hpp"
 #include "hump/robot/robot_model.hpp"
 
 namespace hump::test {
@@ -80,6 +83,23 @@ inline RobotModel chain_arm(bool with_prismatic = false) {
   m.shapes.self_pairs = {{"base_link", "forearm"}, {"base_link", "tool"}, {"upper_arm", "tool"}};
   for (int i = 0; i < n; ++i) m.joint_names.push_back(RobotModel::default_joint_name(n, i));
   return m;
+}
+
+// The chain arm with its start posture for planner tests; `source` names the test.
+inline Problem chain_problem(const std::string& source) {
+  Problem p;
+  p.robot = chain_arm();
+  p.start_posture = Eigen::VectorXd::Zero(p.robot.dof());
+  p.start_posture << 0.3, -0.6, 1.6, -1.0, 0.0, 0.0;
+  p.source = source;
+  return p;
+}
+
+// A goal posture 1.6 rad of base yaw away from chain_problem's start.
+inline Eigen::VectorXd chain_goal_posture(const Problem& p) {
+  Eigen::VectorXd q = p.start_posture;
+  q[0] = -1.3;
+  return q;
 }
 
 }  // namespace hump::test
