@@ -215,7 +215,8 @@ TEST(MbmCli, BadOptionsExitWith2AndSayWhich) {
   for (const std::string& bad :
        {std::string("--goal sideways"), std::string("--problems 5-1"), std::string("--problems x"),
         std::string("--time-limit 0"), std::string("--spheres none"), std::string("--planners hump,foo"),
-        std::string("--planners hump,hump"), std::string("--scenes no_such_scene")}) {
+        std::string("--planners hump,hump"), std::string("--scenes no_such_scene"),
+        std::string("--grow-rounds -1"), std::string("--grow-rounds x"), std::string("--check-period 0")}) {
     const test::CliRun r = test::run_cli("mbm " + dir + " " + bad + " --out /tmp/hump_mbm_cli_bad");
     EXPECT_EQ(r.exit_code, 2) << bad << "\n" << r.out;
     // The message names the option or the value it found.
