@@ -19,7 +19,10 @@ inline std::string printed(const char* format, double value) {
 /// "0.472", "838"); at most 6 decimals.
 inline std::string significant(double x, int digits) {
   if (x == 0.0 || !std::isfinite(x)) return printed("%.0f", x);
-  const int magnitude = static_cast<int>(std::floor(std::log10(std::abs(x))));
+  int magnitude = static_cast<int>(std::floor(std::log10(std::abs(x))));
+  // Rounding may carry into the next power of ten (0.99966 at 3 digits is 1.00, not 1.000).
+  const double rounded_up = std::pow(10.0, magnitude + 1) - 0.5 * std::pow(10.0, magnitude + 1 - digits);
+  if (std::abs(x) >= rounded_up) ++magnitude;
   const int decimals = std::clamp(digits - 1 - magnitude, 0, 6);
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, x);

@@ -10,3 +10,6 @@ add_dependencies(cli_data_paths_test hump_cli)
 hump_add_test(NAME cli_plan_export_test LABEL unit SOURCES plan_export_test.cpp)
 target_link_libraries(cli_plan_export_test PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
 add_dependencies(cli_plan_export_test hump_cli)
+# The terminal's rounding of times and measures.
+hump_add_test(NAME cli_human_format_test LABEL unit SOURCES human_format_test.cpp)
+target_include_directories(cli_human_format_test PRIVATE ${PROJECT_SOURCE_DIR}/apps/hump)
