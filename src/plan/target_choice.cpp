@@ -47,6 +47,26 @@ TargetPostureResult solve_recorded(const Context& c, const TargetPostureRequest&
 
 }  // namespace
 
+namespace {
+
+// The target-posture NLP of one phase, from `initial` (the movement's start when unset).
+TargetPostureRequest target_request(const Context& c, const std::string& phase,
+                                    const Eigen::VectorXd& start, const Eigen::VectorXd& hand,
+                                    const Eigen::Isometry3d& X_WP, const ClearanceSet& cs,
+                                    std::optional<Eigen::VectorXd> initial) {
+  TargetPostureRequest req;
+  req.robot = &c.robot;
+  req.start = start;
+  req.hand = hand;
+  req.X_WP = X_WP;
+  req.clearances = cs;
+  req.phase = phase;
+  req.initial_arm = std::move(initial);
+  return req;
+}
+
+}  // namespace
+
 std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::string& phase,
                                               const Eigen::VectorXd& start,
                                               const Eigen::VectorXd& hand,
@@ -55,13 +75,7 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
                                               bool alternative) {
   const PlannerSettings settings =
       alternative ? alternative_settings(phase_settings(c, phase)) : phase_settings(c, phase);
-  TargetPostureRequest req;
-  req.robot = &c.robot;
-  req.start = start;
-  req.hand = hand;
-  req.X_WP = X_WP;
-  req.clearances = cs;
-  req.phase = phase;
+  TargetPostureRequest req = target_request(c, phase, start, hand, X_WP, cs, std::nullopt);
   TargetPostureResult r = solve_recorded(c, req, settings, m);
   // IPOPT is local: a solve from the start posture may end infeasible although the pose is
   // reachable. Retry from fixed, deterministic other starts before giving up.
@@ -88,15 +102,7 @@ TargetChoices::TargetChoices(const Context& c, std::string phase, Eigen::VectorX
       X_WP_(X_WP), cs_(cs), settings_(phase_settings(c, phase_)) {}
 
 TargetPostureRequest TargetChoices::request(std::optional<Eigen::VectorXd> initial) const {
-  TargetPostureRequest req;
-  req.robot = &c_.robot;
-  req.start = start_;
-  req.hand = hand_;
-  req.X_WP = X_WP_;
-  req.clearances = cs_;
-  req.phase = phase_;
-  req.initial_arm = std::move(initial);
-  return req;
+  return target_request(c_, phase_, start_, hand_, X_WP_, cs_, std::move(initial));
 }
 
 void TargetChoices::solve_seeds(MovementResult& m) {
