@@ -8,6 +8,8 @@
 #include <optional>
 #include <random>
 #include <stdexcept>
+#include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "hump/io/input_error.hpp"
@@ -342,8 +344,29 @@ ClearanceSet clearance_pairs_at(const Problem& p, const Kinematics& kin, const P
                                 p.settings);
 }
 
+// How far the planner may put a point of the object from where poses.place() would: it
+// carries the object as the palm held it at the grasp and lets go where the palm is at the
+// place, each within the target tolerances (9) — position ζ_p, and ‖Δx‖² + ‖Δz‖² ≤ ζ_o, which
+// bounds the rotation by θ = 2 asin(√ζ_o / 2) — so a point r from the palm moves up to
+// 2(ζ_p + θ r). (Scenario 153 of seed 4242: a finger 1.1 mm clear of the object placed
+// exactly, 2.8 mm into it placed as planned, 3.8 mm away.)
+double placement_slack(const Problem& p, const PalmPoses& poses) {
+  const Object& object = *p.scene.find_object(p.task[0].object);
+  const double radius = std::visit(
+      [](const auto& shape) {
+        using S = std::decay_t<decltype(shape)>;
+        if constexpr (std::is_same_v<S, Box>) return 0.5 * shape.size.norm();
+        else if constexpr (std::is_same_v<S, Cylinder>) return std::hypot(shape.radius, 0.5 * shape.height);
+        else return shape.radius;
+      },
+      object.shape);
+  const double r = (poses.pick().inverse() * object.X_WO).translation().norm() + radius;
+  const double theta = 2.0 * std::asin(std::sqrt(p.settings.orientation_tolerance) / 2.0);
+  return 2.0 * (p.settings.position_tolerance + theta * r);
+}
+
 // The home posture, with the hand open as after the release, clear (clearance 0 in the
-// planner's spheres) of the object where the place put it.
+// planner's spheres) of the object where the place put it, by the placement slack.
 bool home_clear_of_placed_object(const Problem& p, const Kinematics& kin, const PalmPoses& poses) {
   TargetClearanceSpec spec;
   spec.obstacle_clearance = 0.0;
@@ -355,9 +378,10 @@ bool home_clear_of_placed_object(const Problem& p, const Kinematics& kin, const 
   kin.forward(q, d);
   Eigen::VectorXd g(pairs.size());
   pairs.evaluate(d, g);
+  const double slack = placement_slack(p, poses);
   for (int k = 0; k < pairs.size(); ++k) {
     const ClearancePair& pair = pairs.pairs()[static_cast<size_t>(k)];
-    if (!pair.self() && g[k] < 0.0 &&
+    if (!pair.self() && g[k] < slack &&
         pairs.obstacles()[static_cast<size_t>(pair.obstacle)].name == p.task[0].object)
       return false;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -94,10 +95,14 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
   // a limit — how far a joint can pass the chord — is bounded from both ends by the Taylor
   // polynomials with the interval's jerk range [J⁻, J⁺], q(t) ≥ q_a + q̇_a t + ½q̈_a t² + J⁻t³/6
   // (and from the other end), evaluated across it. A joint leaving its stop (the spread) passes.
-  // That bound is exact for a jerk linear in t and O(h⁴) off otherwise (a stress reproducer
-  // passed q2's limit by 1.9e-8 rad with h = 51 ms), so such an interval is first split into
-  // kSplit pieces at exact samples of the closed form, and each piece is bounded: O(h⁴/kSplit⁴).
+  // That bound is exact for a jerk linear in t and O(h⁴) off otherwise: on one 50 ms interval
+  // it was 1.3e-7 rad off the true minimum, both ways (a pick rejected whose q2 crept along
+  // its limit; a 1e-8 rad excursion passed), and verify, sampling every ms, disagreed. So
+  // such an interval is split into kSplit pieces at exact samples of the closed form, and a
+  // piece near the limit is bisected down to kFinest (verify's default sample period).
   constexpr int kSplit = 8;
+  constexpr double kFinest = 1e-3;  // s
+  constexpr int kMaxDepth = 24;
   const Eigen::VectorXd chord = h * h / 8.0 * (max_acc + h * max_jerk);
   const auto extreme = [&](const JointSample& a, const JointSample& b, Eigen::Index j,
                            double sign, double span) {  // sign −1: lowest, +1: highest value
@@ -119,9 +124,36 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     }
     return worst;
   };
+  const auto past = [&](double value, Eigen::Index j) {
+    return value < q_min[j] - limit_slack || value > q_max[j] + limit_slack;
+  };
+  // The lowest (sign −1) or highest (+1) value joint j takes on [t_a, t_a + span] between the
+  // exact samples a and b, or a value past the limits. A piece is proved by its chord bound
+  // (its acceleration bounded from its ends' acceleration and jerk), else bisected at exact
+  // samples down to kFinest, where the Taylor bound is within O(kFinest⁴) of the truth.
+  JointSample mid;
+  const std::function<double(const JointSample&, const JointSample&, double, double, Eigen::Index,
+                             double, int)>
+      bisected = [&](const JointSample& a, const JointSample& b, double t_a, double span,
+                     Eigen::Index j, double sign, int depth) {
+        const double jerk = std::max(std::abs(a.qddd[j]), std::abs(b.qddd[j])) +
+                            std::abs(b.qddd[j] - a.qddd[j]);
+        const double acc = std::max(std::abs(a.qdd[j]), std::abs(b.qdd[j])) + span * jerk;
+        const double sag = span * span / 8.0 * acc;
+        const double end = sign < 0 ? std::min(a.q[j], b.q[j]) - sag : std::max(a.q[j], b.q[j]) + sag;
+        if (!past(end, j)) return end;
+        if (span <= kFinest || depth == kMaxDepth) return extreme(a, b, j, sign, span);
+        phase.evaluate(std::min(T, t_a + 0.5 * span), mid);
+        if (past(mid.q[j], j)) return mid.q[j];
+        const JointSample m = mid;
+        const double left = bisected(a, m, t_a, 0.5 * span, j, sign, depth + 1);
+        if (past(left, j)) return left;
+        const double right = bisected(m, b, t_a + 0.5 * span, 0.5 * span, j, sign, depth + 1);
+        return sign < 0 ? std::min(left, right) : std::max(left, right);
+      };
   std::vector<JointSample> pieces(kSplit + 1);
   int pieces_of = -1;  // the interval `pieces` splits (sampled once, for every joint near a limit)
-  const auto refined = [&](int i, Eigen::Index j, double sign) {  // interval i, split
+  const auto bounded = [&](int i, Eigen::Index j, double sign) {  // interval i, split
     if (pieces_of != i) {
       pieces.front() = at[static_cast<size_t>(i)];
       pieces.back() = at[static_cast<size_t>(i) + 1];
@@ -133,8 +165,10 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
     }
     double worst = -sign * 1e300;
     for (size_t k = 0; k < kSplit; ++k) {
-      const double e = extreme(pieces[k], pieces[k + 1], j, sign, h / kSplit);
+      const double t_k = (i + static_cast<double>(k) / kSplit) * h;
+      const double e = bisected(pieces[k], pieces[k + 1], t_k, h / kSplit, j, sign, 0);
       worst = sign < 0 ? std::min(worst, e) : std::max(worst, e);
+      if (past(e, j)) break;
     }
     return worst;
   };
@@ -145,11 +179,10 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
       if (i < intervals) {
         const JointSample& b = at[static_cast<size_t>(i) + 1];
         const double lo = std::min(a.q[j], b.q[j]), hi = std::max(a.q[j], b.q[j]);
-        if (lo - chord[j] < q_min[j]) value = std::min(value, refined(i, j, -1.0));
-        if (hi + chord[j] > q_max[j]) value = std::max(value, refined(i, j, +1.0));
+        if (lo - chord[j] < q_min[j]) value = std::min(value, bounded(i, j, -1.0));
+        if (hi + chord[j] > q_max[j]) value = std::max(value, bounded(i, j, +1.0));
       }
-      if (value < q_min[j] - limit_slack || value > q_max[j] + limit_slack ||
-          a.q[j] < q_min[j] - limit_slack || a.q[j] > q_max[j] + limit_slack) {
+      if (past(value, j) || past(a.q[j], j)) {
         std::ostringstream why;
         why << "joint " << j + 1 << " at " << (value != a.q[j] ? value : a.q[j])
             << " rad leaves its limits [" << q_min[j] << ", " << q_max[j] << "]"

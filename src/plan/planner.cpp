@@ -309,16 +309,17 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
   return std::nullopt;
 }
 
-// A direct approach (26) or retreat (29): timed, then densely checked. A retreat `to_rest`
-// is the rest-to-rest direct movement (22) instead, for when the next movement cannot take
-// over (29)'s end velocity (handoff_overshoot).
+// A direct approach (26) or retreat (29): timed, then densely checked. `to_rest` makes either
+// the rest-to-rest direct movement (22) along the same line instead: a retreat whose end
+// velocity the next movement cannot take over (handoff_overshoot), an approach after a
+// transport through via-postures.
 std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string& name,
                                             const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                                             const ClearanceSet& cs, Failure& fail,
                                             bool to_rest = false) {
   const bool approach = name == "approach";
   const PhaseFactory of = [&](double T) {
-    if (approach) return Phase::approach(q0, q1, T);
+    if (approach && !to_rest) return Phase::approach(q0, q1, T);
     if (to_rest) return Phase::direct(JointState::at_rest(q0), JointState::at_rest(q1), T);
     return Phase::retreat(q0, q1, T);
   };
@@ -617,11 +618,14 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
       q_ret = *q;
     }
 
-    // Time the approach first: its start velocity is the transport's end state.
+    // Time the approach first: its start velocity is the transport's end state. A transport
+    // through via-postures stops before a rest-to-rest approach along the same line: its
+    // last piece cannot take over the approach's speed (29) without accelerating hard, which
+    // the timing law answered with transports of 14–55 s and overshoot past joint limits.
     std::optional<TimedPhase> app;
     JointState tran_end = JointState::at_rest(q_app);
     if (spec.approach) {
-      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, fail);
+      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, fail, /*to_rest=*/c.via);
       if (!app) return Outcome::kNext;
       tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(q_tran);
     }
@@ -702,6 +706,13 @@ MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& 
     MovementResult again =
         plan_movement(wider, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
     spent_ms += again.solve_ms;
+    if (!again.ok && again.failure_nlp == "target posture") {
+      // No target posture keeps the wider margin (scenario 158 of seed 4242: 39.7 mm): the
+      // bounce's failure stands, and the via-postures below plan at the paper's margin.
+      m.nlps.insert(m.nlps.end(), again.nlps.begin(), again.nlps.end());
+      m.nlps_reused += again.nlps_reused;
+      break;
+    }
     again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
     again.nlps_reused += m.nlps_reused;
     m = std::move(again);
@@ -820,3 +831,4 @@ Plan plan_task(const Problem& problem) {
 }
 
 }  // namespace hump
+

@@ -65,6 +65,52 @@ TEST(PhaseCheck, AJointPastItsLimitBetweenSamplesFails) {
   EXPECT_TRUE(check_phase(p, 1, 20, f.kin, f.none, f.robot.q_min, q_max).ok);
 }
 
+// The check is tight at a limit: a movement that rises to a peak between coarse samples
+// passes a limit 1 nm above its true peak (the limit slack is 1e-9 rad) and fails one 10 nm
+// below it. Regression: a pick transport whose q2 approached its limit for seconds was
+// rejected because the bound between samples lay 1.3e-7 rad below the true minimum. Seeded
+// random rise-and-return movements of joint 1; HUMP_PROPERTY_CASES / _SEED override 200 / 31.
+TEST(PhaseCheck, LimitsAreTightToTheTruePeakBetweenSamples) {
+  Fixture f;
+  const int cases = test::property_cases(200);
+  std::mt19937_64 rng(test::property_seed(31));
+  std::uniform_real_distribution<double> speed(0.02, 0.6), duration(0.5, 8.0), step(0.0, 0.3);
+  for (int n = 0; n < cases; ++n) {
+    JointState start = JointState::at_rest(f.robot.home);
+    start.qd[0] = speed(rng);
+    Eigen::VectorXd end = f.robot.home;
+    end[0] += step(rng) * (n % 2 == 0 ? 1.0 : -1.0);
+    const Phase p = Phase::direct(start, JointState::at_rest(end), duration(rng));
+    // The true peak: the finest grid, then golden-section refinement around its best sample.
+    JointSample s;
+    const int fine = 20000;
+    int best = 0;
+    double peak = -1e300;
+    for (int i = 0; i <= fine; ++i) {
+      p.evaluate(p.duration() * i / fine, s);
+      if (s.q[0] > peak) peak = s.q[0], best = i;
+    }
+    double a = p.duration() * std::max(0, best - 1) / fine, b = p.duration() * std::min(fine, best + 1) / fine;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int k = 0; k < 100; ++k) {
+      const double x1 = b - g * (b - a), x2 = a + g * (b - a);
+      JointSample s1, s2;
+      p.evaluate(x1, s1);
+      p.evaluate(x2, s2);
+      if (s1.q[0] > s2.q[0]) b = x2; else a = x1;
+      peak = std::max({peak, s1.q[0], s2.q[0]});
+    }
+    Eigen::VectorXd q_min = f.robot.q_min, q_max = f.robot.q_max;
+    q_min[0] = -10.0;  // only the peak is tested
+    q_max[0] = peak + 1e-9;
+    const PhaseCheck above = check_phase(p, 1, 10, f.kin, f.none, q_min, q_max);
+    EXPECT_TRUE(above.ok) << "case " << n << ": " << above.reason;
+    q_max[0] = peak - 1e-8;
+    const PhaseCheck below = check_phase(p, 1, 10, f.kin, f.none, q_min, q_max);
+    EXPECT_FALSE(below.ok) << "case " << n;
+  }
+}
+
 TEST(PhaseCheck, NothingPassesUnchecked) {
   // A PhaseCheck that check_phase() did not fill in does not say the phase passed.
   EXPECT_FALSE(PhaseCheck{}.ok);

@@ -58,5 +58,64 @@ TEST(PlannerRetries, AnIdenticalNlpIsSolvedOnlyOnce) {
         << r.name << " solved twice (" << r.iterations << " iterations)";
 }
 
+// The pick's transport ends at rest and the approach starts there, as a rest-to-rest movement
+// along the approach's line; everything verifies.
+void expect_transport_stops_before_the_approach(const Problem& problem, const Plan& plan) {
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_EQ(pick.phases.size(), 3u);
+  const PhaseResult& transport = pick.phases[0];
+  const PhaseResult& approach = pick.phases[1];
+  EXPECT_EQ(approach.name, "approach");
+  EXPECT_EQ(approach.trajectory.kind(), PhaseKind::kDirect);
+  EXPECT_LT(transport.trajectory.end_state().qd.norm(), 1e-12);
+  EXPECT_LT(approach.trajectory.start_state().qd.norm(), 1e-12);
+  const VerifyReport report = verify_plan(problem, plan);
+  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+}
+
+// Regression (hump random --seed 4242 --count 200, scenario 162): the direct transport handing
+// over into the approach dips 5e-7 rad past q2's limit, the bounce's limits are infeasible,
+// and the via-postures through the same hand-over passed the limit too (a 77 s movement).
+TEST(PlannerRetries, ATransportThatTheHandOverCarriesPastALimitStopsBeforeTheApproach) {
+  const Problem problem = scenario("random_4242_162_handover_past_q2_limit");
+  const Plan plan = plan_task(problem);
+  ASSERT_FALSE(plan.movements.empty());
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  EXPECT_EQ(pick.strategy, "direct");
+  expect_transport_stops_before_the_approach(problem, plan);
+  EXPECT_TRUE(plan.ok()) << plan.movements.back().name << ": " << plan.movements.back().failure_reason;
+}
+
+// Regression (same run, scenario 69): no bounce clears the forearm from the torso near the
+// transport's end; through via-postures that still hand over into the approach the timing law
+// stretched the movement past 50 s (its last piece had to reach the approach's speed within
+// α_max) and it still failed. Stopping before the approach, one via-posture clears.
+TEST(PlannerRetries, AViaTransportStopsBeforeTheApproach) {
+  const Problem problem = scenario("random_4242_69_via_stops_before_approach");
+  const Plan plan = plan_task(problem);
+  ASSERT_FALSE(plan.movements.empty());
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  EXPECT_EQ(pick.strategy.rfind("via(", 0), 0u) << pick.strategy;
+  EXPECT_EQ(pick.phases[0].trajectory.kind(), PhaseKind::kVia);
+  expect_transport_stops_before_the_approach(problem, plan);
+  // ARoS's own direct pick of this reach takes 10.4 s by the law, its α_max 10 deg/s² more.
+  EXPECT_LT(pick.phases[0].trajectory.duration(), 25.0);
+}
+
+// Regression (same run, scenario 158): the wider-margin retry of a failed bounce left no
+// target posture, and the movement failed there instead of going on through via-postures.
+TEST(PlannerRetries, AMarginRetryWithoutTargetPostureLeavesTheViaPosturesTheirTurn) {
+  const Problem problem = scenario("random_4242_158_wider_margin_leaves_no_target");
+  const Plan plan = plan_task(problem);
+  ASSERT_FALSE(plan.movements.empty());
+  const MovementResult& pick = plan.movements[0];
+  ASSERT_TRUE(pick.ok) << pick.failure_phase << " (" << pick.failure_nlp << "): " << pick.failure_reason;
+  EXPECT_EQ(pick.strategy.rfind("via(", 0), 0u) << pick.strategy;
+  const VerifyReport report = verify_plan(problem, plan);
+  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+}
+
 }  // namespace
 }  // namespace hump

@@ -19,6 +19,7 @@
 #include "hump/io/input_error.hpp"
 #include "hump/io/scenario_file.hpp"
 #include "hump/plan/hand_posture.hpp"
+#include "hump/plan/planner.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "hump/robot/kinematics.hpp"
 #include "hump/scene/clearance.hpp"
@@ -211,6 +212,18 @@ TEST(RandomScenario, ScenesHoldWhatTheDocsPromise) {
         ASSERT_GT(signed_distance(o, q).distance, 0.0) << "the place overlaps " << o.name;
     }
   }
+}
+
+// Regression (hump random --seed 4242, scenario 153): home was certified 1.1 mm clear of the
+// object where the place would put it exactly; the planner's place, within its target
+// tolerances, put it 3.8 mm away, and the move home had to end 2.8 mm into it. The home screen
+// allows for the tolerances now: the move home plans.
+TEST(RandomScenario, HomeIsClearOfTheObjectWhereverThePlannerPlacesIt) {
+  RandomScenario s = make_random_scenario(scenario_seed(4242, 153), options(ArmSide::kLeft));
+  const Plan plan = plan_task(s.problem);
+  ASSERT_EQ(plan.movements.size(), 3u);
+  for (const MovementResult& m : plan.movements)
+    EXPECT_TRUE(m.ok) << m.name << ": " << m.failure_phase << ": " << m.failure_reason;
 }
 
 TEST(RandomCli, WritesFilesThatReadBackTheSameOnEveryRun) {
