@@ -315,7 +315,8 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
 // transport through via-postures.
 std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string& name,
                                             const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
-                                            const ClearanceSet& cs, Failure& fail,
+                                            const ClearanceSet& cs, MovementType type,
+                                            MovementResult& m, Failure& fail,
                                             bool to_rest = false) {
   const bool approach = name == "approach";
   const PhaseFactory of = [&](double T) {
@@ -329,11 +330,71 @@ std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string&
   out.timing = *timing;
   if (timing->status == TimingStatus::kZeroMovement) return out;
   Phase p = of(timing->final_duration);
-  out.check = check_phase(p, timing->steps, std::max(10, c.settings.dense_check_factor), c.kin, cs,
-                          c.robot.q_min, c.robot.q_max);
+  const int factor = std::max(10, c.settings.dense_check_factor);
+  out.check = check_phase(p, timing->steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
   if (!out.check.ok) {
     fail = {name, "", "dense check: " + out.check.reason};
-    return std::nullopt;
+    // The straight line in joint space bends the palm path: a pair can come a little nearer
+    // than at either end (seed 4242: 5 of 200 tasks by 0.05–0.9 mm). The transport's bounce
+    // (14) on the same boundary states, (23), timed and checked again; its term vanishes with
+    // two derivatives at both ends, so the hand-overs stay as they are. Only for a near miss,
+    // on the dense solver alone with a small budget: of the 5–15 mm misses of that run none
+    // cleared, and their infeasible NLPs ran 67–167 s each in IPOPT.
+    const auto solved_here = std::count_if(m.nlps.begin(), m.nlps.end(), [&](const NlpRecord& r) {
+      return r.name == "bounce posture" && r.phase == name;
+    });
+    if (!(out.check.min_clearance >= -detail::kLinearBounceShortfall) || out.check.limit_time ||
+        solved_here >= detail::kLinearBounceNlps)
+      return std::nullopt;
+    SolverOptions solver = c.settings.bounce_solver;
+    solver.backend = SolverBackend::kDense;
+    solver.ipopt_fallback = false;
+    solver.max_iterations = std::min(solver.max_iterations, detail::kLinearBounceIterations);
+    const JointState a = p.start_state(), b = p.end_state();
+    const Phase direct = Phase::direct(a, b, p.duration());
+    BounceSpec spec = make_bounce_spec(c.robot, c.settings, type, a.q, timing->steps);
+    std::optional<Phase> q;
+    std::optional<TimingResult> t2;
+    PhaseCheck check;
+    // As the transport's repair: denser constraints and a small margin, from the last answer.
+    for (int attempt = 0; attempt < 2 && !q; ++attempt) {
+      bool reused = false;
+      const BounceResult r =
+          detail::solve_bounce_posture_once(c.memo, c.kin, cs, direct, spec, solver, reused);
+      if (reused) {
+        ++m.nlps_reused;
+      } else {
+        m.nlps.push_back(r.record);
+        m.nlps.back().phase = name;
+      }
+      if (!r) {
+        fail.reason += "; no bounce posture clears it (" + std::string(to_string(r.status)) + ")";
+        return std::nullopt;
+      }
+      const Bounce bounce = r.bounce(c.settings.bounce_time);
+      const PhaseFactory composite_of = [&](double T) { return Phase::composite(a, b, bounce, T); };
+      Failure timing_failure;
+      t2 = time_phase(c, name, composite_of, timing_failure);
+      if (!t2) {
+        fail.reason += "; with a bounce posture: " + timing_failure.reason;
+        return std::nullopt;
+      }
+      const Phase candidate = composite_of(t2->final_duration);
+      check = check_phase(candidate, t2->steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
+      if (check.ok) q = candidate;
+      spec.substeps = std::min(16, spec.substeps * 4);
+      spec.constraint_floor += 0.002 + std::max(0.0, -check.min_clearance) / 16.0;
+      if (check.limit_time) spec.keep_from_limits = true;
+      spec.start_posture = r.theta_b;
+    }
+    if (!q) {
+      fail.reason += "; with a bounce posture: " + check.reason;
+      return std::nullopt;
+    }
+    out.timing = *t2;
+    out.check = check;
+    out.bounce_used = true;
+    p = *q;
   }
   out.phase = p;
   return out;
@@ -625,7 +686,8 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     std::optional<TimedPhase> app;
     JointState tran_end = JointState::at_rest(q_app);
     if (spec.approach) {
-      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, fail, /*to_rest=*/c.via);
+      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, spec.type, m, fail,
+                              /*to_rest=*/c.via);
       if (!app) return Outcome::kNext;
       tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(q_tran);
     }
@@ -633,7 +695,8 @@ MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointSt
     // so that a retreat that fails costs no bounce NLP (the first keeps the paper's order).
     std::optional<TimedPhase> ret;
     const auto plan_retreat = [&] {
-      if (spec.retreat) ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail, retreat_to_rest);
+      if (spec.retreat)
+        ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, spec.type, m, fail, retreat_to_rest);
       return !spec.retreat || ret.has_value();
     };
     if (!first && !plan_retreat()) return Outcome::kNext;

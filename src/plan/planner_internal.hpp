@@ -34,6 +34,13 @@ struct Failure {
   double direct_shortfall = 0.0;  // m: how far the direct transport fell short of a clearance
 };
 
+/// m: an approach or retreat short of a clearance by no more than this gets a bounce posture.
+inline constexpr double kLinearBounceShortfall = 0.002;
+/// Iterations of the dense solver for such a bounce posture (no IPOPT fallback), and how many
+/// such NLPs one movement may solve per phase name, over all its target postures: a near
+/// miss that two bounces (one repair) do not clear at the first choices rarely clears later.
+inline constexpr int kLinearBounceIterations = 300;
+inline constexpr int kLinearBounceNlps = 4;
 /// Target postures the planner tries for one required palm pose, at most this many from seeds
 /// after the first: each costs an NLP and, for a pick or place, the phases that follow it.
 inline constexpr int kMaxSeededTargets = 6;

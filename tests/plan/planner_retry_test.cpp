@@ -117,5 +117,46 @@ TEST(PlannerRetries, AMarginRetryWithoutTargetPostureLeavesTheViaPosturesTheirTu
   EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
 }
 
+// Regression (same run, scenario 179): the place's retreat grazed the table's clearance by
+// 0.7–0.9 mm from every transport target posture; a bounce posture on the retreat clears it,
+// and the retreat still hands its end velocity over to the move home.
+TEST(PlannerRetries, ARetreatThatGrazesAClearanceGetsABouncePosture) {
+  const Problem problem = scenario("random_4242_179_retreat_grazes_table");
+  const Plan plan = plan_task(problem);
+  ASSERT_TRUE(plan.ok()) << plan.movements.back().name << ": " << plan.movements.back().failure_reason;
+  const MovementResult& place = plan.movements[1];
+  ASSERT_EQ(place.phases.size(), 3u);
+  const PhaseResult& retreat = place.phases[2];
+  EXPECT_EQ(retreat.name, "retreat");
+  EXPECT_EQ(retreat.trajectory.kind(), PhaseKind::kComposite);
+  EXPECT_TRUE(retreat.bounce_used);
+  EXPECT_GE(retreat.min_clearance, 0.0);
+  // The move home starts where and as the retreat ends.
+  const JointState end = retreat.trajectory.end_state();
+  const JointState next = plan.movements[2].phases.front().trajectory.start_state();
+  EXPECT_LT((end.q - next.q).norm(), 1e-12);
+  EXPECT_LT((end.qd - next.qd).norm(), 1e-12);
+  const VerifyReport report = verify_plan(problem, plan);
+  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+}
+
+// Scenario 160 of the same run: the retreat's near miss is not cleared by a bounce; the movement
+// fails in the retreat, with at most kLinearBounceNlps retreat bounce NLPs over all its target
+// postures (the failure took 6 s with one per target posture and repair).
+TEST(PlannerRetries, ARetreatBounceThatDoesNotClearIsTriedOnABudget) {
+  const Problem problem = scenario("random_4242_160_retreat_bounce_budget");
+  const Plan plan = plan_task(problem);
+  ASSERT_EQ(plan.movements.size(), 2u);
+  const MovementResult& place = plan.movements[1];
+  ASSERT_FALSE(place.ok);
+  EXPECT_EQ(place.failure_phase, "retreat");
+  int retreat_bounces = 0;
+  for (const NlpRecord& r : place.nlps)
+    retreat_bounces += r.name == "bounce posture" && r.phase == "retreat" ? 1 : 0;
+  EXPECT_GE(retreat_bounces, 1);
+  EXPECT_LE(retreat_bounces, 4);
+  EXPECT_NE(place.failure_reason.find("with a bounce posture"), std::string::npos) << place.failure_reason;
+}
+
 }  // namespace
 }  // namespace hump
