@@ -224,9 +224,11 @@ TEST(Planner, TargetPostureBehindAnObstacleIsFoundFromThePostureThatReachesThePo
 // with its first two derivatives. The failure says where the direct movement is last short and
 // how little of the bounce is left there. T1O2TY lowered 100 mm: its place's transport target
 // is below the tall obstacle's top with the fingers 4 mm from its side, and the direct
-// transport arrives there through it.
+// transport arrives there through it (the paper's method alone: through via-postures, with
+// the transport stopping before its approach, the place plans; below).
 TEST(Planner, AFailedBounceSaysWhereTheDirectMovementIsLastShort) {
-  const Problem problem = obstacle_study_lowered_100_mm("T1O2TY");
+  Problem problem = obstacle_study_lowered_100_mm("T1O2TY");
+  problem.settings.via_postures = false;
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);
   EXPECT_TRUE(plan.movements[0].ok) << plan.movements[0].failure_reason;
@@ -241,6 +243,23 @@ TEST(Planner, AFailedBounceSaysWhereTheDirectMovementIsLastShort) {
   EXPECT_GT(std::stod(why.substr(at + key.size())), 0.9) << why;
   EXPECT_NE(why.find("/ obstacle", at), std::string::npos) << why;
   EXPECT_NE(why.find("no bounce can clear it there", at), std::string::npos) << why;
+}
+
+// The same place with via-postures: the transport ends at rest at its target posture and the
+// approach starts from there, so the hand-over velocity no longer carries the fingers through
+// the obstacle's clearance on the way in; the plan verifies.
+TEST(Planner, APlaceWhoseTransportArrivesThroughAClearancePlansStoppingBeforeTheApproach) {
+  const Problem problem = obstacle_study_lowered_100_mm("T1O2TY");
+  const Plan plan = plan_task(problem);
+  ASSERT_EQ(plan.movements.size(), 2u);
+  const MovementResult& place = plan.movements[1];
+  ASSERT_TRUE(place.ok) << place.failure_phase << ": " << place.failure_reason;
+  ASSERT_GE(place.phases.size(), 2u);
+  EXPECT_EQ(place.phases[1].name, "approach");
+  EXPECT_EQ(place.phases[1].trajectory.kind(), PhaseKind::kDirect);
+  EXPECT_LT(place.phases[0].trajectory.end_state().qd.norm(), 1e-12);
+  const VerifyReport report = verify_plan(problem, plan);
+  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
 }
 
 }  // namespace
