@@ -84,7 +84,7 @@ int movement_index(const Problem& problem, const std::string& name) {
 
 MovementNlps movement_nlps(const Problem& problem, const Plan& plan, int index) {
   if (index < 0 || index >= static_cast<int>(problem.task.size()) ||
-      index >= static_cast<int>(plan.movements.size()) || !plan.movements[static_cast<size_t>(index)].ok)
+      index >= static_cast<int>(plan.movements.size()) || !plan.movements[static_cast<size_t>(index)].ok())
     throw std::runtime_error("movement " + std::to_string(index) + " of " + problem.source +
                              " was not planned");
   const RobotModel& robot = problem.robot;

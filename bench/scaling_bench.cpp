@@ -207,7 +207,7 @@ struct Tally {
   void add(const hump::MovementResult& m) {
     runs += 1;
     ms.push_back(m.solve_ms);
-    ok += m.ok ? 1 : 0;
+    ok += m.ok() ? 1 : 0;
     double target = 0, bounce_rows = 0, nlp = 0, solves = 0;
     for (const hump::NlpRecord& r : m.nlps) {
       nlp += r.solve_ms;

@@ -88,10 +88,14 @@ PYBIND11_MODULE(hump, m) {
       .def_readonly("name", &hump::MovementResult::name)
       .def_property_readonly("type",
                              [](const hump::MovementResult& r) { return hump::to_string(r.type); })
-      .def_readonly("ok", &hump::MovementResult::ok)
+      .def_property_readonly("ok", &hump::MovementResult::ok)
       .def_readonly("strategy", &hump::MovementResult::strategy)
+      .def_property_readonly(
+          "failure", [](const hump::MovementResult& r) { return hump::to_string(r.failure); },
+          "What stopped the movement: \"none\" when it planned, else \"target_posture\", "
+          "\"bounce_posture\", \"collision\", \"deadline\", ...")
       .def_readonly("failure_phase", &hump::MovementResult::failure_phase)
-      .def_readonly("failure_nlp", &hump::MovementResult::failure_nlp)
+      .def_property_readonly("failure_nlp", &hump::MovementResult::failure_nlp)
       .def_readonly("failure_reason", &hump::MovementResult::failure_reason)
       .def_readonly("solve_ms", &hump::MovementResult::solve_ms)
       .def_property_readonly(
@@ -110,7 +114,7 @@ PYBIND11_MODULE(hump, m) {
           "Per phase: name, start_time, duration (s) and the planner's samples t, q, qd, qdd, "
           "palm (one row per sample).")
       .def("__repr__", [](const hump::MovementResult& r) {
-        return "<hump.Movement " + r.name + (r.ok ? " ok>" : " failed>");
+        return "<hump.Movement " + r.name + (r.ok() ? " ok>" : " failed>");
       });
 
   py::class_<hump::Plan>(m, "Plan", "What plan() returns: one Movement per movement planned.")

@@ -68,15 +68,14 @@ int run_experiments(const ExperimentsArgs& args) {
     if (!args.quiet) {
       std::cout << e.name << ": " << (plan.ok() ? "planned" : "not planned");
       for (const MovementResult& m : plan.movements)
-        if (!m.ok) std::cout << " (" << m.name << " failed in " << m.failure_phase << ")";
+        if (!m.ok()) std::cout << " (" << m.name << " failed in " << m.failure_phase << ")";
       std::cout << ", " << static_cast<long>(plan.solve_ms) << " ms\n" << std::flush;
     }
     // Why a movement has no solution is a failure reason: stderr, as hump plan.
     for (const MovementResult& m : plan.movements)
-      if (!m.ok)
-        std::cerr << "error: " << e.name << ": " << m.name << ": no solution in "
-                  << m.failure_phase << (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")")
-                  << ": " << m.failure_reason << "\n";
+      if (!m.ok())
+        std::cerr << "error: " << e.name << ": " << m.name << ": no solution in " << failure_text(m)
+                  << "\n";
   }
   // The comparison with the sampling-based planners, when the repository's page is there (a
   // source checkout): its figure is copied next to the index, which names the page without

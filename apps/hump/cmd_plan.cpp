@@ -83,24 +83,23 @@ int run_plan(const PlanArgs& args) {
                           rate_hz.value_or(kDefaultTrajectoryRate));
   if (!args.report_dir.empty()) write_report(args.report_dir, build_report(problem, plan));
   for (const MovementResult& m : plan.movements) {
-    const std::string where =
-        m.failure_phase + (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")");
+    const std::string where = failure_where(m);
     if (!args.quiet) {
       std::cout << m.name << " (" << to_string(m.type) << "): ";
-      if (m.ok)
+      if (m.ok())
         std::cout << "ok, " << ms_text(m.solve_ms) << ", duration "
                   << seconds_text(m.measures_all_phases.duration) << ", NJS "
                   << measure_text(m.measures.njs) << ", NMU " << m.measures.nmu << "\n";
-      else if (m.deadline_passed)
+      else if (m.deadline_passed())
         std::cout << "DEADLINE\n";
       else
         std::cout << "FAILED in " << where << "\n";
     }
     // The reason is an error message: stderr, also with --quiet.
-    if (m.deadline_passed) {
+    if (m.deadline_passed()) {
       std::cout.flush();
       std::cerr << "error: " << m.name << ": " << m.failure_reason << "\n";
-    } else if (!m.ok) {
+    } else if (!m.ok()) {
       std::cout.flush();
       std::cerr << "error: " << m.name << ": no solution in " << where << ": "
                 << m.failure_reason << "\n";
@@ -146,16 +145,15 @@ int run_plan_batch(const PlanArgs& args) {
     if (!args.output.empty()) write_result_file(outputs[i], problems[i], plan);
     all_ok = all_ok && plan.ok();
     int planned = 0;
-    for (const MovementResult& m : plan.movements) planned += m.ok ? 1 : 0;
+    for (const MovementResult& m : plan.movements) planned += m.ok() ? 1 : 0;
     if (!args.quiet)
       std::cout << args.scenarios[i] << ": " << planned << " of " << problems[i].task.size()
                 << " movement(s) planned, " << ms_text(plan.solve_ms) << "\n";
     for (const MovementResult& m : plan.movements)
-      if (!m.ok) {
+      if (!m.ok()) {
         std::cout.flush();
         std::cerr << "error: " << args.scenarios[i] << ": " << m.name << ": no solution in "
-                  << m.failure_phase << (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")")
-                  << ": " << m.failure_reason << "\n";
+                  << failure_text(m) << "\n";
       }
   }
   return all_ok ? kExitOk : kExitNoSolution;

@@ -42,9 +42,8 @@ int main() {
 
   const hump::Plan plan = hump::plan_task(problem);
   for (const hump::MovementResult& m : plan.movements) {
-    if (!m.ok) {
-      std::printf("%s: no solution in %s (%s): %s\n", m.name.c_str(), m.failure_phase.c_str(),
-                  m.failure_nlp.c_str(), m.failure_reason.c_str());
+    if (!m.ok()) {
+      std::printf("%s: no solution in %s\n", m.name.c_str(), hump::failure_text(m).c_str());
       continue;
     }
     std::printf("%s: ok, %s transport, %.2f s, NJS %.1f, NMU %d\n", m.name.c_str(),

@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   std::printf("%-14s %-6s %9s %8s %4s %8s %8s\n", "movement", "status", "duration", "NJS", "NMU",
               "LDLJ", "SPARC");
   for (const hump::MovementResult& m : plan.movements) {
-    if (!m.ok) {
+    if (!m.ok()) {
       std::printf("%-14s failed in %s: %s\n", m.name.c_str(), m.failure_phase.c_str(),
                   m.failure_reason.c_str());
       continue;

@@ -17,14 +17,8 @@
 
 namespace hump::baseline_detail {
 
-// An object in the hand: its pose in the palm frame and the grasp that holds it.
-struct HeldObject {
-  std::string object;
-  Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
-  PowerGrasp grasp;
-};
-
-// The scene before a movement: objects where the earlier movements left them, the one held.
+// The scene before a movement: objects where the earlier movements left them, the one held
+// (HeldObject, hand_posture.hpp; no covering spheres: the baselines use the true shapes).
 struct TaskState {
   Scene scene;
   std::optional<HeldObject> held;

@@ -204,7 +204,7 @@ bool same_motion(const Plan& a, const Plan& b) {
   if (a.movements.size() != b.movements.size()) return false;
   for (size_t i = 0; i < a.movements.size(); ++i) {
     const MovementResult &x = a.movements[i], &y = b.movements[i];
-    if (x.ok != y.ok || x.phases.size() != y.phases.size()) return false;
+    if (x.ok() != y.ok() || x.phases.size() != y.phases.size()) return false;
     for (size_t j = 0; j < x.phases.size(); ++j) {
       const PhaseResult &p = x.phases[j], &q = y.phases[j];
       if (p.name != q.name || p.trajectory.duration() != q.trajectory.duration() ||
@@ -271,9 +271,9 @@ std::vector<BenchRun> hump_runs(const Problem& problem, const Plan& plan,
     double nlp_ms = 0.0;
     for (const NlpRecord& r : m.nlps) nlp_ms += r.solve_ms;
     run.parts = {{"nlp_ms", nlp_ms}};
-    run.ok = m.ok;
-    if (!m.ok) {
-      run.failure = m.failure_phase + " (" + m.failure_nlp + "): " + m.failure_reason;
+    run.ok = m.ok();
+    if (!m.ok()) {
+      run.failure = m.failure_phase + " (" + m.failure_nlp() + "): " + m.failure_reason;
     } else {
       // The whole movement, retreat included: the span a baseline's trajectory covers.
       const Measures& a = m.measures_all_phases;
@@ -478,7 +478,7 @@ BenchResult run_bench(const Problem& problem, const BenchOptions& options,
     if (k > 0) {
       const auto& ms = first_plan->movements;
       const auto before = static_cast<size_t>(k - 1);
-      if (before < ms.size() && ms[before].ok)
+      if (before < ms.size() && ms[before].ok())
         start = ms[before].end_state.q;
       else
         result.start_missing[i] = "no start: hump did not plan movement " +

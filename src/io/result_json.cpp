@@ -134,17 +134,17 @@ Json movement_json(const MovementResult& m, const ResultOptions& options) {
   Json out = Json::object();
   out["name"] = m.name;
   out["type"] = std::string(to_string(m.type));
-  out["status"] = m.ok ? "ok" : m.deadline_passed ? "deadline" : "failed";
-  if (m.ok) {
+  out["status"] = m.ok() ? "ok" : m.deadline_passed() ? "deadline" : "failed";
+  if (m.ok()) {
     out["failure"] = nullptr;
   } else {
     Json failure = Json::object();
     failure["phase"] = m.failure_phase;
-    failure["nlp"] = m.failure_nlp;
+    failure["nlp"] = m.failure_nlp();
     failure["reason"] = m.failure_reason;
     out["failure"] = failure;
   }
-  if (m.ok)
+  if (m.ok())
     out["strategy"] = m.strategy;
   else
     out["strategy"] = nullptr;

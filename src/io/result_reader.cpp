@@ -297,6 +297,27 @@ class Reader {
     wrong(v, "one of " + names);
   }
 
+  // The kind of a failed movement from its "nlp" (failure_nlp_field). The kinds without one
+  // are told apart by the planner's reason: a dense check that nothing repairs, or else a
+  // task that names what the scene lacks.
+  FailureKind failure_kind(const Json& failure, const std::string& reason) {
+    const Json& nlp_value = key(failure, "nlp");
+    At at(*this, std::string("nlp"));
+    const std::string nlp = string(nlp_value);
+    if (nlp.empty()) {
+      const bool collision = reason.rfind("dense check", 0) == 0 ||
+                             reason.rfind("direct movement fails the check", 0) == 0;
+      return collision ? FailureKind::kCollision : FailureKind::kTaskInput;
+    }
+    std::string names;
+    for (FailureKind k : {FailureKind::kHandPosture, FailureKind::kTargetPosture, FailureKind::kTiming,
+                          FailureKind::kHandOff, FailureKind::kBouncePosture, FailureKind::kViaPostures}) {
+      if (failure_nlp_field(k) == nlp) return k;
+      names += (names.empty() ? "\"" : ", \"") + std::string(failure_nlp_field(k)) + "\"";
+    }
+    wrong(nlp_value, "one of " + names + " or \"\"");
+  }
+
   std::string path_string() const {
     std::string out;
     for (const Step& s : path_) {
@@ -515,18 +536,18 @@ MovementResult Reader::movement(const Json& j, int dof) {
     const std::string s = string(st);
     if (s != "ok" && s != "failed" && s != "deadline")
       wrong(st, "\"ok\", \"failed\" or \"deadline\"");
-    m.ok = s == "ok";
-    m.deadline_passed = s == "deadline";
+    m.failure = s == "ok" ? FailureKind::kNone : s == "deadline" ? FailureKind::kDeadline : FailureKind::kNotPlanned;
   }
   {
     const Json& f = key(j, "failure");
     At at(*this, std::string("failure"));
-    if (m.ok && !f.is_null()) wrong(f, "null for a movement with status ok");
-    if (!m.ok) {
+    if (m.ok() && !f.is_null()) wrong(f, "null for a movement with status ok");
+    if (!m.ok()) {
       require_object(f, "an object {\"phase\", \"nlp\", \"reason\"} for a failed movement");
       m.failure_phase = string_at(f, "phase");
-      m.failure_nlp = string_at(f, "nlp");
+      string_at(f, "nlp");  // a string, checked in the order of the fields
       m.failure_reason = string_at(f, "reason");
+      if (!m.deadline_passed()) m.failure = failure_kind(f, m.failure_reason);
     }
   }
   if (j.contains("strategy") && !j.at("strategy").is_null()) {
@@ -563,13 +584,13 @@ MovementResult Reader::movement(const Json& j, int dof) {
     const Json& pj = key(j, "phases");
     At at(*this, std::string("phases"));
     require_array(pj);
-    if (!m.ok && !pj.empty()) wrong(pj, "no phases for a failed movement");
+    if (!m.ok() && !pj.empty()) wrong(pj, "no phases for a failed movement");
     for (size_t i = 0; i < pj.size(); ++i) {
       At at_i(*this, i);
       m.phases.push_back(phase(pj[i], dof));
     }
   }
-  if (m.ok && m.strategy.empty()) m.strategy = movement_strategy(m);  // written before it existed
+  if (m.ok() && m.strategy.empty()) m.strategy = movement_strategy(m);  // written before it existed
   return m;
 }
 

@@ -541,13 +541,14 @@ void check_objects_clear_of_body(const YamlNode& root, const Problem& p) {
 
 // --- the task ---
 
-struct HeldObject {
+// The object the hand holds while the task is read, and the pick that took it: for messages.
+struct PickedObject {
   std::string object;
   std::string movement;  // the pick that took it
   int line = 0;
 };
 
-std::string held_text(const HeldObject& held) {
+std::string held_text(const PickedObject& held) {
   return "\"" + held.object + "\" (picked in movement \"" + held.movement + "\" at line " +
          std::to_string(held.line) + ")";
 }
@@ -635,7 +636,7 @@ LinearMotion read_linear_motion(const YamlNode& node, const std::string& what) {
 
 MovementSpec read_movement(const YamlNode& node, const Problem& p,
                            std::vector<std::pair<std::string, int>>& names,
-                           std::optional<HeldObject>& held) {
+                           std::optional<PickedObject>& held) {
   node.expect_map("a movement: a map with name, type and the type's fields");
   node.check_keys(kMovementKeys);
   MovementSpec m;
@@ -680,7 +681,7 @@ MovementSpec read_movement(const YamlNode& node, const Problem& p,
         type_node.fail("found a pick while the hand holds " + held_text(*held) +
                        ", expected a place of it before the next pick");
       m.object = read_pick_object(node.get("object", "the name of the object to pick"), p);
-      held = HeldObject{m.object, m.name, node.line()};
+      held = PickedObject{m.object, m.name, node.line()};
       break;
     }
     case MovementType::kPlace: {
@@ -749,7 +750,7 @@ Problem read_scenario(const YamlNode& root, const std::string& source,
   const std::vector<YamlNode> items = task.items("a sequence of movements");
   if (items.empty()) task.fail_expected("a sequence of at least one movement");
   std::vector<std::pair<std::string, int>> names;
-  std::optional<HeldObject> held;
+  std::optional<PickedObject> held;
   for (const YamlNode& item : items) p.task.push_back(read_movement(item, p, names, held));
   return p;
 }

@@ -171,7 +171,7 @@ JointTrajectory sample_task_trajectory(const RobotModel& robot, const Plan& plan
   double last = -std::numeric_limits<double>::infinity();
   const double tol = kSameInstantPeriods / rate_hz;
   for (const MovementResult& m : plan.movements) {
-    if (!m.ok) break;  // the planner stops at the first failure
+    if (!m.ok()) break;  // the planner stops at the first failure
     for (const PhaseResult& p : m.phases) {
       std::vector<double> times = rate_instants(p.start_time, phase_end(p), rate_hz, parts.empty());
       // The phase's start is the previous phase's end, already written.

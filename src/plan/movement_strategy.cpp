@@ -6,7 +6,7 @@
 namespace hump {
 
 std::string movement_strategy(const MovementResult& m) {
-  if (!m.ok) return "";
+  if (!m.ok()) return "";
   for (const PhaseResult& ph : m.phases) {
     if (ph.name != "transport") continue;
     if (ph.trajectory.kind() == PhaseKind::kVia)

@@ -14,10 +14,8 @@ MovementResult deadline_failure(const MovementSpec& spec, const DeadlinePassed& 
   MovementResult m;
   m.name = spec.name;
   m.type = spec.type;
-  m.ok = false;
-  m.deadline_passed = true;
+  m.failure = FailureKind::kDeadline;
   m.failure_phase = "";
-  m.failure_nlp = "";
   m.failure_reason = e.what();
   return m;
 }

@@ -28,18 +28,9 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// An object in the hand: its pose in the palm frame, its grasp, its covering spheres, and
-// the cone its axis keeps about world up if it is carried upright.
-struct Held {
-  std::string object;
-  Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();
-  PowerGrasp grasp;
-  std::vector<CollisionSphere> spheres;
-  std::optional<UprightConstraint> upright;  // while the current movement keeps it upright
-};
-
-// The movement's keep_upright for the object it carries, in the palm frame.
-std::optional<UprightConstraint> upright_of(const MovementSpec& spec, const Held& held,
+// The movement's keep_upright for the object it carries, in the palm frame: the cone its axis
+// keeps about world up.
+std::optional<UprightConstraint> upright_of(const MovementSpec& spec, const HeldObject& held,
                                             int palm_frame) {
   if (!spec.keep_upright) return std::nullopt;
   return UprightConstraint{held.object, (held.X_PO.linear() * spec.keep_upright->axis_O).normalized(),
@@ -48,6 +39,8 @@ std::optional<UprightConstraint> upright_of(const MovementSpec& spec, const Held
 
 using detail::Context;
 using detail::Failure;
+using detail::PlanState;
+namespace repair = detail::repair;
 using detail::TargetChoices;
 using detail::target_posture;
 
@@ -81,7 +74,7 @@ std::optional<TimingResult> time_phase(const Context& c, const std::string& name
   TimingResult t = compute_timing(factory, c.timing, 1.0);
   if (t.status == TimingStatus::kZeroMovement) return t;
   if (!t) {
-    fail = {name, "timing", std::string("timing law: ") + std::string(to_string(t.status))};
+    fail = {name, FailureKind::kTiming, std::string("timing law: ") + std::string(to_string(t.status))};
     return std::nullopt;
   }
   return t;
@@ -230,7 +223,7 @@ std::optional<TimedPhase> via_transport(const Context& c, const JointState& star
   req.dense_check_factor = c.settings.dense_check_factor;
   ViaResult v = plan_via_movement(req);
   if (!v) {
-    fail = {"transport", "via postures", v.message};
+    fail = {"transport", FailureKind::kViaPostures, v.message};
     return std::nullopt;
   }
   TimedPhase out;
@@ -258,26 +251,26 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
   const int steps = timing->steps;
   Phase direct = direct_of(timing->final_duration);
   if (auto why = handoff_overshoot(direct, end, c.settings.handoff_overshoot)) {
-    fail = {"transport", "hand-off", *why};
+    fail = {"transport", FailureKind::kHandOff, *why};
     return std::nullopt;
   }
   if (check_with_handoff(c, direct_of, cs, next, out)) return out;
   const double shortfall = std::max(0.0, -out.check.min_clearance);
   if (!avoid) {
-    fail = {"transport", "", "direct movement fails the check and obstacle avoidance is off: " +
-                                 out.check.reason};
+    fail = {"transport", FailureKind::kCollision,
+            "direct movement fails the check and obstacle avoidance is off: " + out.check.reason};
     return std::nullopt;
   }
   if (c.via) return via_transport(c, start, end, cs, fail);
   BounceSpec spec = make_bounce_spec(c.robot, c.settings, type, start.q, steps);
-  for (int attempt = 0; attempt < 4; ++attempt) {
+  for (int attempt = 0; attempt < repair::kBounceAttempts; ++attempt) {
     bool reused = false;
     const BounceResult b = detail::solve_bounce_posture_once(c.memo, c.kin, cs, direct, spec,
                                                              c.settings.bounce_solver, reused);
     if (reused) ++m.nlps_reused;
     else m.nlps.push_back(b.record);
     if (!b) {
-      fail = {"transport", "bounce posture",
+      fail = {"transport", FailureKind::kBouncePosture,
               std::string("no collision-free bounce posture (") + std::string(to_string(b.status)) + ")" +
                   (b.message.empty() ? "" : ": " + b.message) +
                   late_shortfall_note(c, direct, spec.steps, cs),
@@ -294,18 +287,18 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
     out.timing = *t2;
     out.bounce_used = true;
     if (check_with_handoff(c, composite_of, cs, next, out)) return out;
-    // Repair: constraints between the samples (the dip between samples shrinks with the
-    // square of their spacing, so ×4) and a small margin, from the previous answer, on the
-    // direct movement of the new duration. Larger margins sent IPOPT to far, worse postures.
+    // Repair (repair_policy.hpp, 1): denser constraints between the samples and a small
+    // margin, from the previous answer, on the direct movement of the new duration.
     direct = direct_of(t2->final_duration);
     spec.steps = t2->steps;
-    spec.substeps = std::min(16, spec.substeps * 4);
-    spec.constraint_floor += 0.002 + std::max(0.0, -out.check.min_clearance) / 16.0;
+    spec.substeps = std::min(repair::kBounceMaxSubsteps, spec.substeps * repair::kBounceSubstepGrowth);
+    spec.constraint_floor += repair::kBounceFloorStep +
+                             std::max(0.0, -out.check.min_clearance) / repair::kBounceShortfallDivisor;
     if (out.check.limit_time) spec.keep_from_limits = true;
     spec.start_posture = b.theta_b;
   }
-  fail = {"transport", "bounce posture", "dense check still fails after repair: " + out.check.reason,
-          shortfall};
+  fail = {"transport", FailureKind::kBouncePosture,
+          "dense check still fails after repair: " + out.check.reason, shortfall};
   return std::nullopt;
 }
 
@@ -331,7 +324,7 @@ std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string&
   out.check = check_phase(p, timing->steps, std::max(10, c.settings.dense_check_factor), c.kin, cs,
                           c.robot.q_min, c.robot.q_max);
   if (!out.check.ok) {
-    fail = {name, "", "dense check: " + out.check.reason};
+    fail = {name, FailureKind::kCollision, "dense check: " + out.check.reason};
     return std::nullopt;
   }
   out.phase = p;
@@ -389,6 +382,347 @@ Eigen::VectorXd with_hand(const RobotModel& robot, Eigen::VectorXd q, const Eige
   return q;
 }
 
+// Where a movement's phases end, from the task and the scene before it: the target frame and
+// palm distance of the grasp or place, and the hand posture of each phase.
+struct MovementTargets {
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();  // target frame (pick, place)
+  double palm_distance = 0.0;
+  Eigen::VectorXd hand_tran, hand_app, hand_ret;
+  std::optional<PowerGrasp> grasp;  // pick: the grasp that will hold the object
+  const Object* object = nullptr;   // pick: the object, in the scene before the movement
+};
+
+// The grasp (pick) or the release (place) at the approach's end: what the hand holds after
+// it, its upright constraint in this movement, and the scene.
+struct HandChange {
+  std::optional<HeldObject> held;
+  std::optional<UprightConstraint> upright;
+  Scene scene;
+};
+
+// One movement, planned in named steps: its targets by type, then a move's transport or a
+// pick's or place's phases, the grasp or release between them, and the record at the end.
+// The steps share what this holds; the task's state changes only when the movement plans.
+class MovementPlanning {
+ public:
+  MovementPlanning(const Context& c, const MovementSpec& spec, PlanState& at, bool retreat_to_rest)
+      : c_(c), spec_(spec), at_(at), retreat_to_rest_(retreat_to_rest), t0_(Clock::now()) {
+    m_.name = spec.name;
+    m_.type = spec.type;
+    if (at.held) upright_ = upright_of(spec, *at.held, c.kin.palm_frame());
+  }
+
+  MovementResult run(double* direct_shortfall) {
+    bool ok = find_targets();
+    if (ok) ok = spec_.type == MovementType::kMove ? plan_move() : plan_pick_or_place();
+    if (!ok && direct_shortfall) *direct_shortfall = fail_.direct_shortfall;
+    return finish(ok);
+  }
+
+ private:
+  // One transport target posture of a pick or place and what follows from it. kNext: another
+  // transport target posture may do (a later target posture or a linear phase failed);
+  // kStop: the movement fails as it is (the transport of the first choice: the repairs of
+  // plan_task.cpp take it).
+  enum class Outcome { kPlanned, kNext, kStop };
+
+  bool find_targets();
+  bool plan_move();
+  bool plan_pick_or_place();
+  Outcome plan_from(const Eigen::VectorXd& q_tran, bool first, const ClearanceSet& cs_tran,
+                    const ClearanceSet& cs_app);
+  HandChange hand_change(const Eigen::VectorXd& q_app) const;
+  ClearanceSet clearances(TargetClearanceSpec cs) const;
+  MovementResult finish(bool ok);
+
+  const Context& c_;
+  const MovementSpec& spec_;
+  PlanState& at_;
+  const bool retreat_to_rest_;
+  const Clock::time_point t0_;
+  MovementResult m_;
+  Failure fail_;
+  std::optional<UprightConstraint> upright_;  // of the object held at the start, if kept upright
+  MovementTargets t_;
+};
+
+// The clearances of a phase while the hand holds what it held at the movement's start.
+ClearanceSet MovementPlanning::clearances(TargetClearanceSpec cs) const {
+  cs.obstacle_clearance = spec_.obstacle_clearance;
+  if (at_.held) {
+    cs.held_object = at_.held->object;
+    cs.held_spheres = at_.held->spheres;
+    cs.held_upright = upright_;
+  }
+  return make_target_clearances(c_.robot, at_.scene, cs, c_.settings);
+}
+
+// Step 1, by type: the palm poses and hands of the transport, approach and retreat ends.
+bool MovementPlanning::find_targets() {
+  const RobotModel& robot = c_.robot;
+  if (spec_.type == MovementType::kPick) {
+    t_.object = at_.scene.find_object(spec_.object);
+    const GraspSpec* gs = c_.problem.find_grasp(spec_.object);
+    const GraspSpec default_grasp;
+    if (!t_.object) {
+      fail_ = {"transport", FailureKind::kTaskInput, "no object named " + spec_.object};
+      return false;
+    }
+    try {
+      t_.grasp = plan_power_grasp(robot, grasp_width(*t_.object, gs ? *gs : default_grasp), c_.settings);
+    } catch (const std::exception& e) {
+      fail_ = {"approach", FailureKind::kHandPosture, e.what()};
+      return false;
+    }
+    t_.X_WT = t_.object->X_WO * (gs ? gs->X_OG : default_grasp.X_OG);
+    t_.palm_distance = t_.grasp->palm_distance;
+    t_.hand_tran = spec_.approach ? t_.grasp->preshape : t_.grasp->grasp;
+    t_.hand_app = t_.grasp->grasp;
+    t_.hand_ret = t_.grasp->held();
+  } else if (spec_.type == MovementType::kPlace) {
+    if (!at_.held) {
+      fail_ = {"transport", FailureKind::kTaskInput, "nothing is held to place"};
+      return false;
+    }
+    const Target* target = at_.scene.find_target(spec_.target);
+    if (!target) {
+      fail_ = {"transport", FailureKind::kTaskInput, "no target named " + spec_.target};
+      return false;
+    }
+    t_.X_WT = target->X_WT;
+    t_.palm_distance = at_.held->grasp.palm_distance;
+    t_.hand_tran = at_.held->grasp.held();
+    t_.hand_app = at_.held->grasp.held();
+    t_.hand_ret = at_.held->grasp.release;
+  } else {
+    t_.hand_tran = spec_.hand ? *spec_.hand : Eigen::VectorXd(at_.state.q.tail(robot.hand_dof()));
+  }
+  return true;
+}
+
+// Step 2, a move: one transport to a pose or a posture. The paper's target posture for a
+// pose; only when the NLP finds none, those from the seeds, cheapest first, until one's
+// transport plans.
+bool MovementPlanning::plan_move() {
+  TargetClearanceSpec move_spec;
+  if (at_.held) move_spec.held_support_poses = {palm_pose(c_, at_.state.q)};
+  ClearanceSet cs = clearances(move_spec);
+  leave_posture(c_, cs, at_.state.q);
+  if (spec_.posture) leave_posture(c_, cs, with_hand(c_.robot, *spec_.posture, t_.hand_tran));
+  const auto transport_to = [&](const Eigen::VectorXd& q_tar) {
+    return plan_transport(c_, at_.state, JointState::at_rest(q_tar), spec_.type, cs,
+                          spec_.avoid_obstacles, nullptr, m_, fail_);
+  };
+  std::optional<TimedPhase> tran;
+  if (spec_.posture) {
+    tran = transport_to(with_hand(c_.robot, *spec_.posture, t_.hand_tran));
+  } else {
+    const Target* target = at_.scene.find_target(spec_.target);
+    if (!target) {
+      fail_ = {"transport", FailureKind::kTaskInput, "no target named " + spec_.target};
+      return false;
+    }
+    TargetChoices choices(c_, "transport", at_.state.q, t_.hand_tran, target->X_WT, cs);
+    if (const std::optional<Eigen::VectorXd> q = choices.get(0, m_, fail_)) {
+      tran = transport_to(*q);
+    } else {
+      const Failure first = fail_;
+      for (int k = 1; !tran; ++k) {
+        const std::optional<Eigen::VectorXd> seeded = choices.get(k, m_, fail_);
+        if (!seeded) break;
+        tran = transport_to(*seeded);
+      }
+      if (!tran) {
+        fail_ = first;
+        fail_.reason += "; " + std::to_string(choices.alternatives()) +
+                        " other target posture(s) from starts over the arm's redundancy, none planned";
+        return false;
+      }
+    }
+  }
+  if (!tran) return false;
+  store_phase(c_, "transport", std::move(*tran), at_.clock, m_);
+  if (at_.held && upright_)
+    m_.tilt = TiltRecord{at_.held->object, upright_->max_tilt,
+                         m_.phases.empty() ? 0.0 : m_.phases.front().held_tilt};
+  return true;
+}
+
+// Step 3: the grasp or the release at the approach's end, posture q_app.
+HandChange MovementPlanning::hand_change(const Eigen::VectorXd& q_app) const {
+  HandChange after{at_.held, upright_, at_.scene};
+  if (spec_.type == MovementType::kPick) {
+    HeldObject h;
+    h.object = spec_.object;
+    h.grasp = *t_.grasp;
+    h.X_PO = palm_pose(c_, q_app).inverse() * t_.object->X_WO;
+    h.spheres = cover_held_object(*t_.object, h.X_PO, c_.kin.palm_frame(), c_.robot.sphere_inflation,
+                                  c_.robot.palm_sphere_radius);
+    after.upright = upright_of(spec_, h, c_.kin.palm_frame());
+    after.held = std::move(h);
+  } else {
+    const Eigen::Isometry3d X_WO = palm_pose(c_, q_app) * at_.held->X_PO;
+    for (Object& o : after.scene.objects)
+      if (o.name == at_.held->object) o.X_WO = X_WO;
+    after.held.reset();
+    after.upright.reset();
+  }
+  return after;
+}
+
+// Step 2, a pick or place: the target postures of each phase, in order, each from the
+// previous one; the paper's transport target posture first, and when it or a phase after it
+// fails, others (repair_policy.hpp, 2).
+bool MovementPlanning::plan_pick_or_place() {
+  const bool pick = spec_.type == MovementType::kPick;
+  const Eigen::Isometry3d X_WT_tran =
+      spec_.approach ? approach_start_pose(t_.X_WT, *spec_.approach) : t_.X_WT;
+  TargetClearanceSpec near_target;  // clearances where the hand is at the target
+  if (pick) {
+    near_target.target_object = spec_.object;
+    near_target.grasping_target = true;
+  } else {
+    near_target.held_on_support = true;
+  }
+  TargetClearanceSpec tran_spec;
+  if (pick) tran_spec.target_object = spec_.object;
+  if (!spec_.approach) tran_spec = near_target;
+  // Carried from where a sideways retreat left it, to where a sideways approach starts: the
+  // object may be nearer its support there than ζ.
+  if (!pick)
+    tran_spec.held_support_poses = {palm_pose(c_, at_.state.q),
+                                    palm_pose_for_target(X_WT_tran, t_.palm_distance)};
+  ClearanceSet cs_tran = clearances(tran_spec);
+  leave_posture(c_, cs_tran, at_.state.q);
+  const ClearanceSet cs_app = clearances(near_target);
+  TargetChoices tran_choices(c_, "transport", at_.state.q, t_.hand_tran,
+                             palm_pose_for_target(X_WT_tran, t_.palm_distance), cs_tran);
+
+  Failure first_failure;
+  int tried = 0;
+  for (int k = 0;; ++k) {
+    const std::optional<Eigen::VectorXd> q_tran = tran_choices.get(k, m_, fail_);
+    if (k == 0) {
+      if (q_tran) {
+        const Outcome o = plan_from(*q_tran, true, cs_tran, cs_app);
+        if (o == Outcome::kPlanned) return true;
+        if (o == Outcome::kStop) return false;
+      }
+      first_failure = fail_;
+      continue;
+    }
+    if (!q_tran) break;
+    ++tried;
+    if (plan_from(*q_tran, false, cs_tran, cs_app) == Outcome::kPlanned) return true;
+  }
+  const std::string last = fail_.reason;
+  const std::string last_where = failure_where(fail_.phase, fail_.kind);
+  fail_ = first_failure;
+  fail_.reason += tried == 0 ? "; no other transport target posture from starts over the arm's redundancy"
+                             : "; " + std::to_string(tried) +
+                                   " other transport target posture(s) from starts over the arm's "
+                                   "redundancy failed too, the last in " + last_where + ": " + last;
+  return false;
+}
+
+// The phases of a pick or place from transport target posture q_tran; `first`: the paper's
+// choice (its phases in the paper's order, the NLPs solved as the paper poses them).
+MovementPlanning::Outcome MovementPlanning::plan_from(const Eigen::VectorXd& q_tran, bool first,
+                                                      const ClearanceSet& cs_tran,
+                                                      const ClearanceSet& cs_app) {
+  const bool pick = spec_.type == MovementType::kPick;
+  Eigen::VectorXd q_app = q_tran;
+  if (spec_.approach) {
+    auto q = target_posture(c_, "approach", q_tran, t_.hand_app,
+                            palm_pose_for_target(t_.X_WT, t_.palm_distance), cs_app, m_, fail_, !first);
+    if (!q) return Outcome::kNext;
+    q_app = *q;
+  }
+  const HandChange after = hand_change(q_app);
+
+  Eigen::VectorXd q_ret = q_app;
+  std::optional<ClearanceSet> cs_ret;
+  if (spec_.retreat) {
+    TargetClearanceSpec ret_spec;
+    if (pick) {
+      ret_spec.held_object = after.held->object;
+      ret_spec.held_spheres = after.held->spheres;
+      ret_spec.held_upright = after.upright;
+      ret_spec.held_on_support = true;  // the object leaves the table during the retreat
+    } else {
+      ret_spec.target_object = at_.held->object;  // just released: the fingers open around it
+      ret_spec.grasping_target = true;
+    }
+    ret_spec.obstacle_clearance = spec_.obstacle_clearance;
+    cs_ret = make_target_clearances(c_.robot, after.scene, ret_spec, c_.settings);
+    auto q = target_posture(c_, "retreat", q_app, t_.hand_ret,
+                            palm_pose_for_target(retreat_end_pose(t_.X_WT, *spec_.retreat), t_.palm_distance),
+                            *cs_ret, m_, fail_, !first);
+    if (!q) return Outcome::kNext;
+    q_ret = *q;
+  }
+
+  // Time the approach first: its start velocity is the transport's end state.
+  std::optional<TimedPhase> app;
+  JointState tran_end = JointState::at_rest(q_app);
+  if (spec_.approach) {
+    app = plan_linear_phase(c_, "approach", q_tran, q_app, cs_app, fail_);
+    if (!app) return Outcome::kNext;
+    tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(q_tran);
+  }
+  // The retreat does not depend on the transport: for a later choice it is checked first,
+  // so that a retreat that fails costs no bounce NLP (the first keeps the paper's order).
+  std::optional<TimedPhase> ret;
+  const auto plan_retreat = [&] {
+    if (spec_.retreat)
+      ret = plan_linear_phase(c_, "retreat", q_app, q_ret, *cs_ret, fail_, retreat_to_rest_);
+    return !spec_.retreat || ret.has_value();
+  };
+  if (!first && !plan_retreat()) return Outcome::kNext;
+  const Phase* next = app && app->phase ? &*app->phase : nullptr;
+  auto tran = plan_transport(c_, at_.state, tran_end, spec_.type, cs_tran, spec_.avoid_obstacles,
+                             next, m_, fail_);
+  if (!tran) return first ? Outcome::kStop : Outcome::kNext;
+  if (first && !plan_retreat()) return Outcome::kNext;
+  store_phase(c_, "transport", std::move(*tran), at_.clock, m_);
+  if (app) store_phase(c_, "approach", std::move(*app), at_.clock, m_);
+  if (ret) store_phase(c_, "retreat", std::move(*ret), at_.clock, m_);
+  // An upright object carried in the transport and approach (place) or the retreat (pick).
+  const std::optional<UprightConstraint>& upright = pick ? after.upright : upright_;
+  if (upright) {
+    m_.tilt = TiltRecord{upright->object, upright->max_tilt, 0.0};
+    for (const PhaseResult& ph : m_.phases) m_.tilt->largest = std::max(m_.tilt->largest, ph.held_tilt);
+  }
+  at_.held = after.held;
+  at_.scene = after.scene;
+  return Outcome::kPlanned;
+}
+
+// Step 4, the record: the failure, or the measures and the end state; the wall clock of the
+// planning, which the measures are not part of.
+MovementResult MovementPlanning::finish(bool ok) {
+  if (ok) {
+    m_.failure = FailureKind::kNone;
+  } else {
+    m_.failure = fail_.kind;
+    m_.failure_phase = fail_.phase;
+    m_.failure_reason = fail_.reason;
+    m_.phases.clear();  // never hand out what was not fully planned and checked
+  }
+  m_.strategy = movement_strategy(m_);
+  m_.solve_ms = ms_since(t0_);
+  if (ok) {
+    m_.measures = movement_measures(c_, m_, false);
+    m_.measures_all_phases = movement_measures(c_, m_, true);
+    m_.end_state = m_.phases.empty() ? at_.state : m_.phases.back().trajectory.end_state();
+    // An approach stops (grasp or release): q̇ = q̈ = 0 exactly, not to rounding.
+    if (!m_.phases.empty() && m_.phases.back().name == "approach")
+      m_.end_state = JointState::at_rest(m_.end_state.q);
+    at_.state = m_.end_state;
+  }
+  return std::move(m_);
+}
+
 }  // namespace
 
 std::string_view to_string(MovementType type) {
@@ -400,423 +734,13 @@ std::string_view to_string(MovementType type) {
   return "?";
 }
 
-namespace {
+namespace detail {
 
-// Plans one movement from `state`; updates the scene and the held object on success.
-MovementResult plan_movement(const Context& c, const MovementSpec& spec, JointState& state,
-                             Scene& scene, std::optional<Held>& held, double& clock,
-                             bool retreat_to_rest, double* direct_shortfall = nullptr) {
-  const auto t0 = Clock::now();
-  MovementResult m;
-  m.name = spec.name;
-  m.type = spec.type;
-  Failure fail;
-  const RobotModel& robot = c.robot;
-  const PlannerSettings& s = c.settings;
-  if (held) held->upright = upright_of(spec, *held, c.kin.palm_frame());
-  auto finish = [&](bool ok) {
-    m.ok = ok;
-    if (!ok) {
-      if (direct_shortfall) *direct_shortfall = fail.direct_shortfall;
-      m.failure_phase = fail.phase;
-      m.failure_nlp = fail.nlp;
-      m.failure_reason = fail.reason;
-      m.phases.clear();  // never hand out what was not fully planned and checked
-    }
-    m.strategy = movement_strategy(m);
-    // Planning ends here; the measures describe the result and are not part of its cost.
-    m.solve_ms = ms_since(t0);
-    if (ok) {
-      m.measures = movement_measures(c, m, false);
-      m.measures_all_phases = movement_measures(c, m, true);
-      m.end_state = m.phases.empty() ? state : m.phases.back().trajectory.end_state();
-      // An approach stops (grasp or release): q̇ = q̈ = 0 exactly, not to rounding.
-      if (!m.phases.empty() && m.phases.back().name == "approach")
-        m.end_state = JointState::at_rest(m.end_state.q);
-      state = m.end_state;
-    }
-    return m;
-  };
-  auto clearances = [&](TargetClearanceSpec cs) {
-    cs.obstacle_clearance = spec.obstacle_clearance;
-    if (held) {
-      cs.held_object = held->object;
-      cs.held_spheres = held->spheres;
-      cs.held_upright = held->upright;
-    }
-    return make_target_clearances(robot, scene, cs, s);
-  };
-
-  // --- targets: the palm poses of the transport, approach and retreat ends, and the hands.
-  Eigen::Isometry3d X_WT;  // target frame of the grasp or place (or move)
-  double palm_distance = 0.0;
-  Eigen::VectorXd hand_tran, hand_app, hand_ret;
-  const Eigen::VectorXd hand_now = state.q.tail(robot.hand_dof());
-  std::optional<PowerGrasp> grasp;
-  const Object* object = nullptr;
-  if (spec.type == MovementType::kPick) {
-    object = scene.find_object(spec.object);
-    const GraspSpec* gs = c.problem.find_grasp(spec.object);
-    const GraspSpec default_grasp;
-    if (!object) {
-      fail = {"transport", "", "no object named " + spec.object};
-      return finish(false);
-    }
-    try {
-      grasp = plan_power_grasp(robot, grasp_width(*object, gs ? *gs : default_grasp), s);
-    } catch (const std::exception& e) {
-      fail = {"approach", "hand posture", e.what()};
-      return finish(false);
-    }
-    X_WT = object->X_WO * (gs ? gs->X_OG : default_grasp.X_OG);
-    palm_distance = grasp->palm_distance;
-    hand_tran = spec.approach ? grasp->preshape : grasp->grasp;
-    hand_app = grasp->grasp;
-    hand_ret = grasp->held();
-  } else if (spec.type == MovementType::kPlace) {
-    if (!held) {
-      fail = {"transport", "", "nothing is held to place"};
-      return finish(false);
-    }
-    const Target* target = scene.find_target(spec.target);
-    if (!target) {
-      fail = {"transport", "", "no target named " + spec.target};
-      return finish(false);
-    }
-    X_WT = target->X_WT;
-    palm_distance = held->grasp.palm_distance;
-    hand_tran = held->grasp.held();
-    hand_app = held->grasp.held();
-    hand_ret = held->grasp.release;
-  } else {
-    hand_tran = spec.hand ? *spec.hand : hand_now;
-  }
-
-  // --- move: one transport to a pose or a posture.
-  if (spec.type == MovementType::kMove) {
-    Eigen::VectorXd q_tar;
-    TargetClearanceSpec move_spec;
-    if (held) move_spec.held_support_poses = {palm_pose(c, state.q)};
-    ClearanceSet cs = clearances(move_spec);
-    leave_posture(c, cs, state.q);
-    if (spec.posture) leave_posture(c, cs, with_hand(robot, *spec.posture, hand_tran));
-    const auto moved = [&](TimedPhase&& tran) {
-      store_phase(c, "transport", std::move(tran), clock, m);
-      if (held && held->upright)
-        m.tilt = TiltRecord{held->object, held->upright->max_tilt,
-                            m.phases.empty() ? 0.0 : m.phases.front().held_tilt};
-      return finish(true);
-    };
-    if (spec.posture) {
-      q_tar = with_hand(robot, *spec.posture, hand_tran);
-    } else {
-      const Target* target = scene.find_target(spec.target);
-      if (!target) {
-        fail = {"transport", "", "no target named " + spec.target};
-        return finish(false);
-      }
-      // The paper's target posture; only when the NLP finds none, those from the seeds,
-      // cheapest first, until one's transport plans.
-      TargetChoices choices(c, "transport", state.q, hand_tran, target->X_WT, cs);
-      std::optional<Eigen::VectorXd> q = choices.get(0, m, fail);
-      if (!q) {
-        const Failure first = fail;
-        for (int k = 1; (q = choices.get(k, m, fail)); ++k) {
-          auto tran = plan_transport(c, state, JointState::at_rest(*q), spec.type, cs,
-                                     spec.avoid_obstacles, nullptr, m, fail);
-          if (!tran) continue;
-          return moved(std::move(*tran));
-        }
-        fail = first;
-        fail.reason += "; " + std::to_string(choices.alternatives()) +
-                       " other target posture(s) from starts over the arm's redundancy, none planned";
-        return finish(false);
-      }
-      q_tar = *q;
-    }
-    auto tran = plan_transport(c, state, JointState::at_rest(q_tar), spec.type, cs,
-                               spec.avoid_obstacles, nullptr, m, fail);
-    if (!tran) return finish(false);
-    return moved(std::move(*tran));
-  }
-
-  // --- pick / place: target postures of each phase, in order, each from the previous one.
-  const bool pick = spec.type == MovementType::kPick;
-  const Eigen::Isometry3d X_WT_tran = spec.approach ? approach_start_pose(X_WT, *spec.approach) : X_WT;
-  TargetClearanceSpec near_target;  // clearances where the hand is at the target
-  if (pick) {
-    near_target.target_object = spec.object;
-    near_target.grasping_target = true;
-  } else {
-    near_target.held_on_support = true;
-  }
-  TargetClearanceSpec tran_spec;
-  if (pick) tran_spec.target_object = spec.object;
-  if (!spec.approach) tran_spec = near_target;
-  // Carried from where a sideways retreat left it, to where a sideways approach starts: the
-  // object may be nearer its support there than ζ.
-  if (!pick)
-    tran_spec.held_support_poses = {palm_pose(c, state.q),
-                                    palm_pose_for_target(X_WT_tran, palm_distance)};
-  ClearanceSet cs_tran = clearances(tran_spec);
-  leave_posture(c, cs_tran, state.q);
-  const ClearanceSet cs_app = clearances(near_target);
-  TargetChoices tran_choices(c, "transport", state.q, hand_tran,
-                             palm_pose_for_target(X_WT_tran, palm_distance), cs_tran);
-  // One transport target posture and what follows from it. kNext: another transport target
-  // posture may do (a later target posture or a linear phase failed); kStop: the movement
-  // fails as it is (the transport of the first choice: the retries of the callers take it).
-  enum class Outcome { kPlanned, kNext, kStop };
-  const auto plan_from = [&](const Eigen::VectorXd& q_tran, bool first) {
-    Eigen::VectorXd q_app = q_tran;
-    if (spec.approach) {
-      auto q = target_posture(c, "approach", q_tran, hand_app, palm_pose_for_target(X_WT, palm_distance),
-                              cs_app, m, fail, !first);
-      if (!q) return Outcome::kNext;
-      q_app = *q;
-    }
-
-    // Grasp or release at the approach's end: the held object and the scene change.
-    std::optional<Held> held_after = held;
-    Scene scene_after = scene;
-    if (pick) {
-      Held h;
-      h.object = spec.object;
-      h.grasp = *grasp;
-      h.X_PO = palm_pose(c, q_app).inverse() * object->X_WO;
-      h.spheres = cover_held_object(*object, h.X_PO, c.kin.palm_frame(), robot.sphere_inflation,
-                                    robot.palm_sphere_radius);
-      h.upright = upright_of(spec, h, c.kin.palm_frame());
-      held_after = h;
-    } else {
-      const Eigen::Isometry3d X_WO = palm_pose(c, q_app) * held->X_PO;
-      for (Object& o : scene_after.objects)
-        if (o.name == held->object) o.X_WO = X_WO;
-      held_after.reset();
-    }
-
-    Eigen::VectorXd q_ret = q_app;
-    std::optional<ClearanceSet> cs_ret;
-    if (spec.retreat) {
-      TargetClearanceSpec ret_spec;
-      if (pick) {
-        ret_spec.held_object = held_after->object;
-        ret_spec.held_spheres = held_after->spheres;
-        ret_spec.held_upright = held_after->upright;
-        ret_spec.held_on_support = true;  // the object leaves the table during the retreat
-      } else {
-        ret_spec.target_object = held->object;  // just released: the fingers open around it
-        ret_spec.grasping_target = true;
-      }
-      ret_spec.obstacle_clearance = spec.obstacle_clearance;
-      cs_ret = make_target_clearances(robot, scene_after, ret_spec, s);
-      auto q = target_posture(c, "retreat", q_app, hand_ret,
-                              palm_pose_for_target(retreat_end_pose(X_WT, *spec.retreat), palm_distance),
-                              *cs_ret, m, fail, !first);
-      if (!q) return Outcome::kNext;
-      q_ret = *q;
-    }
-
-    // Time the approach first: its start velocity is the transport's end state.
-    std::optional<TimedPhase> app;
-    JointState tran_end = JointState::at_rest(q_app);
-    if (spec.approach) {
-      app = plan_linear_phase(c, "approach", q_tran, q_app, cs_app, fail);
-      if (!app) return Outcome::kNext;
-      tran_end = app->phase ? app->phase->start_state() : JointState::at_rest(q_tran);
-    }
-    // The retreat does not depend on the transport: for a later choice it is checked first,
-    // so that a retreat that fails costs no bounce NLP (the first keeps the paper's order).
-    std::optional<TimedPhase> ret;
-    const auto plan_retreat = [&] {
-      if (spec.retreat) ret = plan_linear_phase(c, "retreat", q_app, q_ret, *cs_ret, fail, retreat_to_rest);
-      return !spec.retreat || ret.has_value();
-    };
-    if (!first && !plan_retreat()) return Outcome::kNext;
-    const Phase* next = app && app->phase ? &*app->phase : nullptr;
-    auto tran = plan_transport(c, state, tran_end, spec.type, cs_tran, spec.avoid_obstacles, next, m,
-                               fail);
-    if (!tran) return first ? Outcome::kStop : Outcome::kNext;
-    if (first && !plan_retreat()) return Outcome::kNext;
-    store_phase(c, "transport", std::move(*tran), clock, m);
-    if (app) store_phase(c, "approach", std::move(*app), clock, m);
-    if (ret) store_phase(c, "retreat", std::move(*ret), clock, m);
-    // An upright object carried in the transport and approach (place) or the retreat (pick).
-    const std::optional<UprightConstraint>& upright = pick ? held_after->upright : held->upright;
-    if (upright) {
-      m.tilt = TiltRecord{upright->object, upright->max_tilt, 0.0};
-      for (const PhaseResult& ph : m.phases) m.tilt->largest = std::max(m.tilt->largest, ph.held_tilt);
-    }
-    held = held_after;
-    scene = scene_after;
-    return Outcome::kPlanned;
-  };
-
-  // The paper's transport target posture first; when it or a phase after it fails, others.
-  Failure first_failure;
-  int tried = 0;
-  for (int k = 0;; ++k) {
-    const std::optional<Eigen::VectorXd> q_tran = tran_choices.get(k, m, fail);
-    if (k == 0) {
-      if (q_tran) {
-        const Outcome o = plan_from(*q_tran, true);
-        if (o == Outcome::kPlanned) return finish(true);
-        if (o == Outcome::kStop) return finish(false);
-      }
-      first_failure = fail;
-      continue;
-    }
-    if (!q_tran) break;
-    ++tried;
-    if (plan_from(*q_tran, false) == Outcome::kPlanned) return finish(true);
-  }
-  const std::string last = fail.reason;
-  const std::string last_where = fail.phase + (fail.nlp.empty() ? "" : " (" + fail.nlp + ")");
-  fail = first_failure;
-  fail.reason += tried == 0 ? "; no other transport target posture from starts over the arm's redundancy"
-                            : "; " + std::to_string(tried) +
-                                  " other transport target posture(s) from starts over the arm's "
-                                  "redundancy failed too, the last in " + last_where + ": " + last;
-  return finish(false);
+MovementResult plan_movement(const Context& c, const MovementSpec& spec, PlanState& at,
+                             bool retreat_to_rest, double* direct_shortfall) {
+  return MovementPlanning(c, spec, at, retreat_to_rest).run(direct_shortfall);
 }
 
-// A transport target posture keeps target_clearance_margin off its clearances, but the
-// direct movement can still come closer on its way in, near its end where no bounce helps
-// (s(τ) → 0): e.g. the obstacle study's picks, where the fingers open past the pre-shape
-// before the approach closes them (the (22) hand-off into the approach's ω) and F3 dips
-// 10.4 mm towards the torso. Such a failure is planned again with the transport's target
-// posture kept further off, by what the direct movement lacked plus 2 mm, twice at most.
-MovementResult plan_movement_with_margins(const Context& c, const MovementSpec& spec,
-                                          JointState& state, Scene& scene,
-                                          std::optional<Held>& held, double& clock,
-                                          bool retreat_to_rest) {
-  double shortfall = 0.0;
-  MovementResult m = plan_movement(c, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
-  double spent_ms = m.solve_ms;
-  Context wider = c;
-  for (int retry = 0; retry < 2; ++retry) {
-    const bool late = !m.ok && m.failure_phase == "transport" && m.failure_nlp == "bounce posture";
-    if (!late || !(shortfall > 0.0)) break;
-    wider.transport_margin += shortfall + 0.002;
-    if (wider.transport_margin > 0.05) break;
-    MovementResult again =
-        plan_movement(wider, spec, state, scene, held, clock, retreat_to_rest, &shortfall);
-    spent_ms += again.solve_ms;
-    again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
-    again.nlps_reused += m.nlps_reused;
-    m = std::move(again);
-  }
-  // The paper's method (and its margin retries) found no clear bounce: the same movement
-  // through via-postures, without solving the bounce NLPs again.
-  if (!m.ok && m.failure_phase == "transport" && m.failure_nlp == "bounce posture" &&
-      c.settings.via_postures) {
-    Context via = c;
-    via.via = true;
-    MovementResult again = plan_movement(via, spec, state, scene, held, clock, retreat_to_rest);
-    spent_ms += again.solve_ms;
-    if (again.ok) {
-      again.nlps.insert(again.nlps.begin(), m.nlps.begin(), m.nlps.end());
-      again.nlps_reused += m.nlps_reused;
-      m = std::move(again);
-    } else {
-      m.nlps.insert(m.nlps.end(), again.nlps.begin(), again.nlps.end());
-      m.nlps_reused += again.nlps_reused;
-      m.failure_reason += "; through via-postures: " + again.failure_reason;
-    }
-  }
-  m.solve_ms = spent_ms;
-  return m;
-}
-
-}  // namespace
-
-TimingOptions planner_timing_options(const RobotModel& robot, const PlannerSettings& s) {
-  TimingOptions o;
-  o.n_min = s.n_min;
-  o.n_max = s.n_max;
-  o.q_min = robot.q_min;
-  o.q_max = robot.q_max;
-  o.lambda = s.lambda.size() == robot.dof() ? s.lambda : Eigen::VectorXd::Ones(robot.dof());
-  o.omega_max = robot.omega_max;
-  o.alpha_max = robot.alpha_max;
-  o.units = s.timing_units;
-  o.epsilon_t = s.epsilon_t;
-  return o;
-}
-
-Plan plan_task(const Problem& problem) {
-  detail::NlpMemo memo;  // for the whole task: a retry may pose an earlier movement's NLPs
-  Context c{problem, problem.robot, problem.settings, Kinematics(problem.robot),
-            planner_timing_options(problem.robot, problem.settings),
-            problem.settings.target_clearance_margin, &memo};
-  Plan plan;
-  JointState state = JointState::at_rest(problem.start_posture);
-  Scene scene = problem.scene;
-  std::optional<Held> held;
-  double clock = 0.0;
-  // What a movement started from, to plan it again with its retreat ending at rest.
-  struct Before {
-    JointState state;
-    Scene scene;
-    std::optional<Held> held;
-    double clock = 0.0;
-  };
-  std::optional<Before> before_previous;
-  for (const MovementSpec& spec : problem.task) {
-    Before before{state, scene, held, clock};
-    // The task ends at rest: nothing takes over the last retreat's (29) end velocity.
-    const bool last = &spec == &problem.task.back();
-    const bool end_at_rest = last && !c.settings.hand_over_at_end && spec.retreat.has_value();
-    MovementResult m;
-    try {  // a caller's deadline (plan_deadline.cpp): this movement fails, nothing half-made
-      check_deadline();
-      m = plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
-      m.retreat_ends_at_rest = end_at_rest && m.ok;
-      // A movement that starts moving (the previous retreat, (29)) and fails — a hand-off that
-      // overshoots, or anything the inherited velocity causes — is planned again from rest,
-      // with the previous movement's retreat ending at rest (a stop the paper does not make).
-      // Only a transport depends on the start's velocity: a failed target posture or linear
-      // phase would fail again from the same posture (to rounding), at the cost of its NLPs.
-      // The previous movement still ends at rest then: the plan handed out stops there.
-      const bool from_rest_may_help =
-          m.failure_phase == "transport" && m.failure_nlp != "target posture";
-      if (!m.ok && before_previous && !(before.state.qd.isZero() && before.state.qdd.isZero())) {
-        Before b = *before_previous;
-        MovementResult previous = plan_movement_with_margins(
-            c, problem.task[plan.movements.size() - 1], b.state, b.scene, b.held, b.clock, true);
-        const bool replanned = previous.ok;
-        if (replanned) {
-          // Its NLPs were solved in the first plan of it; this one reuses them.
-          MovementResult& first = plan.movements.back();
-          previous.solve_ms += first.solve_ms;
-          previous.nlps.insert(previous.nlps.begin(), first.nlps.begin(), first.nlps.end());
-          previous.nlps_reused += first.nlps_reused;
-          previous.retreat_ends_at_rest = true;
-          plan.movements.back() = std::move(previous);
-          state = b.state;
-          scene = b.scene;
-          held = b.held;
-          clock = b.clock;
-          before = b;  // what this movement now starts from
-        }
-        if (replanned && from_rest_may_help) {
-          MovementResult failed = std::move(m);
-          m = plan_movement_with_margins(c, spec, state, scene, held, clock, end_at_rest);
-          m.retreat_ends_at_rest = end_at_rest && m.ok;
-          m.solve_ms += failed.solve_ms;
-          m.nlps.insert(m.nlps.begin(), failed.nlps.begin(), failed.nlps.end());
-          m.nlps_reused += failed.nlps_reused;
-        }
-      }
-    } catch (const DeadlinePassed& e) {
-      m = detail::deadline_failure(spec, e);
-    }
-    plan.movements.push_back(std::move(m));
-    before_previous = before;
-    if (!plan.movements.back().ok) break;
-  }
-  for (const MovementResult& m : plan.movements) plan.solve_ms += m.solve_ms;
-  return plan;
-}
+}  // namespace detail
 
 }  // namespace hump

@@ -1,14 +1,17 @@
 // What planner.cpp and its helper files share: the task's fixed context, a movement's failure,
-// and the target postures of one required palm pose in the order the planner tries them.
+// where the task stands between movements, and the target postures of one required palm pose
+// in the order the planner tries them.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "hump/plan/hand_posture.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/plan/target_posture.hpp"
 #include "nlp_memo.hpp"
+#include "repair_policy.hpp"
 
 namespace hump::detail {
 
@@ -19,24 +22,39 @@ struct Context {
   const PlannerSettings& settings;
   Kinematics kin;
   TimingOptions timing;
-  /// target_clearance_margin of transport target postures (a retry raises it).
+  /// target_clearance_margin of transport target postures (a repair raises it).
   double transport_margin = 0.0;
   /// The task's NLP answers by their inputs (never null in plan_task).
   NlpMemo* memo = nullptr;
   /// The bounce has failed for this movement: a colliding direct transport goes through
-  /// via-postures instead (plan_movement_with_margins).
+  /// via-postures instead (repair_policy.hpp).
   bool via = false;
 };
 
 // A failure of the current movement, recorded where it happened.
 struct Failure {
-  std::string phase, nlp, reason;
+  std::string phase;
+  FailureKind kind = FailureKind::kNotPlanned;
+  std::string reason;
   double direct_shortfall = 0.0;  // m: how far the direct transport fell short of a clearance
 };
 
-/// Target postures the planner tries for one required palm pose, at most this many from seeds
-/// after the first: each costs an NLP and, for a pick or place, the phases that follow it.
-inline constexpr int kMaxSeededTargets = 6;
+// Where the task stands between two movements: the arm's state, the scene as the movements
+// so far left it, the object in the hand, and the task's clock (s).
+struct PlanState {
+  JointState state;
+  Scene scene;
+  std::optional<HeldObject> held;
+  double clock = 0.0;
+};
+
+/// Plans one movement from `at`, once (the repairs that plan it again are plan_task.cpp's); on
+/// success `at` is where the movement leaves the task. A retreat `retreat_to_rest` ends at rest
+/// (22) instead of (29). When the movement fails, `direct_shortfall` (if given) receives how
+/// far its direct transport fell short of a clearance (m).
+MovementResult plan_movement(const Context& c, const MovementSpec& spec, PlanState& at,
+                             bool retreat_to_rest, double* direct_shortfall = nullptr);
+
 /// m a transport keeps inside what it has at a start or end posture nearer than a clearance
 /// (ClearanceSet::limit_to): room for the interpolation and the NLPs' tolerances.
 inline constexpr double kLeavePostureSlack = 5e-4;

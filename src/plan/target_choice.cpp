@@ -88,7 +88,7 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
     r = solve_recorded(c, req, settings, m);
   }
   if (!r.ok()) {
-    fail = {phase, "target posture",
+    fail = {phase, FailureKind::kTargetPosture,
             std::string("target ") + std::string(to_string(r.status)) + (r.message.empty() ? "" : ": " + r.message)};
     return std::nullopt;
   }
@@ -134,7 +134,7 @@ void TargetChoices::solve_seeds(MovementResult& m) {
   }
   std::stable_sort(found.begin(), found.end(),
                    [](const Answer& a, const Answer& b) { return a.cost < b.cost; });
-  for (std::size_t k = 0; k < found.size() && static_cast<int>(k) < kMaxSeededTargets; ++k)
+  for (std::size_t k = 0; k < found.size() && static_cast<int>(k) < repair::kMaxSeededTargets; ++k)
     alternatives_.push_back(std::move(found[k].q));
 }
 

@@ -100,8 +100,8 @@ std::vector<PhaseRef> avoidance_segment(const Plan& plan, int movement) {
   if (movement < 0 || movement + 1 >= n) return {};
   const MovementResult& pick = plan.movements[static_cast<std::size_t>(movement)];
   const MovementResult& place = plan.movements[static_cast<std::size_t>(movement + 1)];
-  if (pick.type != MovementType::kPick || place.type != MovementType::kPlace || !pick.ok ||
-      !place.ok)
+  if (pick.type != MovementType::kPick || place.type != MovementType::kPlace || !pick.ok() ||
+      !place.ok())
     return {};
   if (pick.phases.empty() || pick.phases.back().name != "retreat") return {};
   std::vector<PhaseRef> out{{movement, static_cast<int>(pick.phases.size()) - 1}};

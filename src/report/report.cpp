@@ -63,11 +63,6 @@ void figure_html(std::ostringstream& h, const ReportFigure& f) {
     << "\"><figcaption>" << xml_escape(f.caption) << "</figcaption></figure>\n";
 }
 
-std::string failure_text(const MovementResult& m) {
-  return m.failure_phase + (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")") + ": " +
-         m.failure_reason;
-}
-
 // The measures table of one movement: ours without its retreat, ours over all phases, the paper.
 void measures_table(std::ostringstream& h, const MovementResult& m, const PaperMovement* paper,
                     const ReachShape& reach, bool wall_clock) {
@@ -187,9 +182,9 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
     const PaperMovement* pm = paper ? find_paper_movement(*paper, m.name) : nullptr;
     h << "<tr><td class=\"l\"><a href=\"#m-" << file_stem(m.name) << "\">" << xml_escape(m.name)
       << "</a></td><td class=\"l\">" << to_string(m.type) << "</td><td class=\"l\">"
-      << (m.ok ? "<span class=\"ok\">ok</span>" : "<span class=\"fail\">failed</span>") << "</td>"
-      << "<td class=\"l\">" << (m.ok ? xml_escape(m.strategy) : "—") << "</td>";
-    if (m.ok)
+      << (m.ok() ? "<span class=\"ok\">ok</span>" : "<span class=\"fail\">failed</span>") << "</td>"
+      << "<td class=\"l\">" << (m.ok() ? xml_escape(m.strategy) : "—") << "</td>";
+    if (m.ok())
       h << "<td>" << fixed(m.measures_all_phases.duration, 2) << "</td><td>"
         << fixed(m.measures.njs, 1) << "</td><td>" << fixed(m.measures.njs_chord, 1) << " / "
         << (pm ? fixed(pm->njs, 2) : "—") << "</td><td>" << m.measures.nmu << " / "
@@ -199,7 +194,7 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
         << (pm ? std::to_string(pm->nmu) : "—") << "</td>";
     // The upright cone of a carried object (keep_upright): how far it tilted, of how much.
     constexpr double kDeg = 180.0 / std::numbers::pi;
-    if (m.ok && m.tilt)
+    if (m.ok() && m.tilt)
       h << "<td>" << xml_escape(m.tilt->object) << " " << fixed(m.tilt->largest * kDeg, 2)
         << "° (at most " << fixed(m.tilt->allowed * kDeg, 1) << "°)</td>";
     else
@@ -237,10 +232,10 @@ Report build_report(const Problem& problem, const Plan& plan, const ReportOption
     // Movement i of the result document: the viewer's 0-based #movement index.
     if (viewer && !m.phases.empty())
       h << "<p><a class=\"viewer\" href=\"viewer/index.html#movement=" << i << "\">"
-        << (m.ok ? "Open this movement in the 3D viewer"
+        << (m.ok() ? "Open this movement in the 3D viewer"
                  : "Open the phases planned before the failure in the 3D viewer")
         << "</a></p>\n";
-    if (!m.ok) {
+    if (!m.ok()) {
       h << "<p class=\"fail\">No solution: " << xml_escape(failure_text(m)) << "</p>\n";
       continue;
     }

@@ -132,10 +132,8 @@ ExperimentSummary summarize(const PaperExperiment& experiment, const std::string
   s.viewer = !report.viewer_files.empty();
   s.solve_ms = plan.solve_ms;
   for (const MovementResult& m : plan.movements) {
-    MovementSummary ms{m.name, m.type, m.ok, {}, m.measures, m.measures_all_phases, m.solve_ms};
-    if (!m.ok)
-      ms.failure = m.failure_phase + (m.failure_nlp.empty() ? "" : " (" + m.failure_nlp + ")") +
-                   ": " + m.failure_reason;
+    MovementSummary ms{m.name, m.type, m.ok(), {}, m.measures, m.measures_all_phases, m.solve_ms};
+    if (!m.ok()) ms.failure = failure_text(m);
     s.movements.push_back(std::move(ms));
   }
   if (!report.avoidance.empty()) s.avoidance = report.avoidance.front();

@@ -110,19 +110,13 @@ std::vector<std::string> expected_phases(const MovementSpec& spec) {
   return out;
 }
 
-// The carried object: which, its grasp, its pose in the palm frame.
-struct Held {
-  std::string object;
-  PowerGrasp grasp;
-};
-
 // The required end of each phase of a movement, from the task and the scene's current state.
 // Fills `grasp` for a pick. Throws what the grasp computation throws.
 std::vector<std::pair<std::string, Requirement>> requirements(const Problem& problem,
                                                               const MovementSpec& spec,
                                                               const Scene& scene,
                                                               const Eigen::VectorXd& q_now,
-                                                              const std::optional<Held>& held,
+                                                              const std::optional<HeldObject>& held,
                                                               std::optional<PowerGrasp>& grasp) {
   const RobotModel& robot = problem.robot;
   const Eigen::VectorXd hand_now = q_now.tail(robot.hand_dof());
@@ -300,7 +294,7 @@ std::optional<PlanMismatch> find_plan_mismatch(const Problem& problem, const Pla
     if (m.type != spec.type)
       return PlanMismatch{field + ".type", std::string("found ") + std::string(to_string(m.type)) +
                                                ", expected the task's " + std::string(to_string(spec.type))};
-    if (!m.ok) {
+    if (!m.ok()) {
       all_ok = false;
       if (i + 1 != plan.movements.size())
         return PlanMismatch{field + ".status", "a failed movement is followed by others"};
@@ -352,7 +346,7 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
   TrueGeometry geo(robot, problem.scene);
   const int palm_frame = geo.kinematics().palm_frame();
   Scene scene = problem.scene;  // object poses change when objects are placed
-  std::optional<Held> held;
+  std::optional<HeldObject> held;
   DistanceRecord scratch;
 
   JointState prev = JointState::at_rest(problem.start_posture);
@@ -371,9 +365,9 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
     MovementReport mr;
     mr.name = m.name;
     mr.type = m.type;
-    if (!m.ok) {
+    if (!m.ok()) {
       mr.planned = false;
-      mr.failure = m.failure_phase + " (" + m.failure_nlp + "): " + m.failure_reason;
+      mr.failure = m.failure_phase + " (" + m.failure_nlp() + "): " + m.failure_reason;
       report.movements.push_back(std::move(mr));
       break;
     }
@@ -403,8 +397,9 @@ VerifyReport verify_plan(const Problem& problem, const Plan& plan, const VerifyO
         const Eigen::Isometry3d X_WP = geo.kinematics_data().X_WF[palm_frame];
         if (pick) {
           const Eigen::Isometry3d X_WO = geo.object_pose(object);
-          geo.set_held(spec.object, X_WP.inverse() * X_WO);
-          held = Held{spec.object, grasp ? *grasp : PowerGrasp{}};
+          const Eigen::Isometry3d X_PO = X_WP.inverse() * X_WO;
+          geo.set_held(spec.object, X_PO);
+          held = HeldObject{spec.object, X_PO, grasp ? *grasp : PowerGrasp{}, {}};
           // The grasp as it is at its instant: the reference of the "held" contacts.
           held_ref.assign(geo.pair_count(), kInf);
           for (int i = 0; i < geo.pair_count(); ++i)

@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   std::optional<Eigen::VectorXd> start;
   if (movement > 0) {
     const hump::Plan plan = hump::plan_task(problem);
-    if (static_cast<int>(plan.movements.size()) < movement || !plan.movements[static_cast<size_t>(movement - 1)].ok) {
+    if (static_cast<int>(plan.movements.size()) < movement || !plan.movements[static_cast<size_t>(movement - 1)].ok()) {
       std::fprintf(stderr, "hump does not plan movement %d: no start\n", movement - 1);
       return 3;
     }

@@ -52,8 +52,8 @@ const MovementResult& movement(const Plan& plan, const std::string& name) {
 std::string failures(const Plan& plan) {
   std::string s;
   for (const MovementResult& m : plan.movements)
-    if (!m.ok)
-      s += m.name + " failed in " + m.failure_phase + " (" + m.failure_nlp +
+    if (!m.ok())
+      s += m.name + " failed in " + m.failure_phase + " (" + m.failure_nlp() +
            "): " + m.failure_reason;
   return s;
 }
@@ -166,7 +166,7 @@ TEST(Findings, DrinkBottleReachesThePublishedPouringPoses) {
   const Problem problem = read_experiment("drink_serving");
   const Plan plan = plan_task(problem);
   ASSERT_GE(plan.movements.size(), 3u);
-  ASSERT_TRUE(plan.movements[2].ok) << failures(plan);
+  ASSERT_TRUE(plan.movements[2].ok()) << failures(plan);
   const double dfh = plan_power_grasp(problem.robot, 0.0922, problem.settings).palm_distance;
   const Kinematics kin(problem.robot);
   KinematicsData d = kin.make_data();
@@ -259,7 +259,7 @@ TEST(Findings, PublishedPalmDistanceLeavesTheFingerBaseInsideTheBottle) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 1u);
   const MovementResult& m = plan.movements[0];
-  EXPECT_FALSE(m.ok);
+  EXPECT_FALSE(m.ok());
   EXPECT_EQ(m.failure_phase, "approach");
   EXPECT_NE(m.failure_reason.find("/ juice_bottle"), std::string::npos) << m.failure_reason;
   std::cout << "[ info ] palm 45.6 mm from the axis: " << m.failure_reason.substr(0, 200) << "\n";
@@ -290,7 +290,7 @@ TEST(Findings, T2O4TNCollidesWithTheObstacle) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);
   const MovementResult& place = plan.movements[1];
-  EXPECT_FALSE(place.ok);
+  EXPECT_FALSE(place.ok());
   EXPECT_EQ(place.failure_phase, "transport");
   EXPECT_NE(place.failure_reason.find("/ obstacle"), std::string::npos)
       << "the colliding pair should be the obstacle: " << place.failure_reason;

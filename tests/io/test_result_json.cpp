@@ -102,7 +102,7 @@ Fixture make_fixture() {
   MovementResult reach;
   reach.name = "reach";
   reach.type = MovementType::kPick;
-  reach.ok = true;
+  reach.failure = FailureKind::kNone;
   reach.phases.push_back(timed_phase(p.robot, "transport", transport, 0.0));
   const double t1 = reach.phases[0].trajectory.duration();
   reach.phases.push_back(timed_phase(p.robot, "retreat", Phase::retreat(q1, q2, 1.0), t1));
@@ -127,9 +127,8 @@ Fixture make_fixture() {
   MovementResult stuck;
   stuck.name = "stuck";
   stuck.type = MovementType::kMove;
-  stuck.ok = false;
+  stuck.failure = FailureKind::kTargetPosture;
   stuck.failure_phase = "transport";
-  stuck.failure_nlp = "target posture";
   stuck.failure_reason = "target unreachable";
   stuck.nlps.push_back(nlp_record("target posture", SolveStatus::kInfeasible, 120, 3000, 0, 750));
   stuck.solve_ms = 800.0;

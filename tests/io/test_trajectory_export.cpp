@@ -44,7 +44,7 @@ const Planned& pick_place_move() {
 double task_end(const Plan& plan) {
   double end = 0.0;
   for (const MovementResult& m : plan.movements)
-    if (m.ok)
+    if (m.ok())
       for (const PhaseResult& p : m.phases) end = p.start_time + p.trajectory.duration();
   return end;
 }
@@ -192,7 +192,7 @@ TEST(TaskTrajectory, OnlyMovementsThatPlannedOk) {
   const RobotModel& robot = pick_place_move().problem.robot;
   const JointTrajectory whole = sample_task_trajectory(robot, plan, 100.0);
   // The place fails (its phases are kept): the trajectory ends with the pick.
-  plan.movements[1].ok = false;
+  plan.movements[1].failure = FailureKind::kCollision;
   plan.movements.resize(2);
   const JointTrajectory pick = sample_task_trajectory(robot, plan, 100.0);
   const PhaseResult& last = plan.movements[0].phases.back();
@@ -201,7 +201,7 @@ TEST(TaskTrajectory, OnlyMovementsThatPlannedOk) {
   ASSERT_LT(pick.points(), whole.points());
   EXPECT_EQ(pick.positions, whole.positions.leftCols(pick.points()));
   // Nothing planned: no points, still the joint names.
-  plan.movements[0].ok = false;
+  plan.movements[0].failure = FailureKind::kCollision;
   const JointTrajectory none = sample_task_trajectory(robot, plan, 100.0);
   EXPECT_EQ(none.points(), 0);
   EXPECT_EQ(none.joint_names.size(), static_cast<std::size_t>(robot.dof()));

@@ -30,7 +30,7 @@ std::vector<std::string> plan_lines() {
                                                "/examples/scenarios/" + name + ".yaml");
     const Plan plan = plan_task(problem);
     for (const MovementResult& m : plan.movements) {
-      if (!m.ok) {
+      if (!m.ok()) {
         lines.push_back(std::string(name) + " " + m.name + " failed");
         continue;
       }

@@ -172,7 +172,7 @@ TEST(BackendAgreementProperty, RandomMovesPastAnObstacle) {
       EXPECT_FALSE(b.movements[0].failure_reason.empty());
       if (a.ok())
         std::cout << "case " << i << ": dense failed, ipopt not: " << b.movements[0].failure_phase
-                  << " / " << b.movements[0].failure_nlp << ": " << b.movements[0].failure_reason
+                  << " / " << b.movements[0].failure_nlp() << ": " << b.movements[0].failure_reason
                   << "\n";
     }
     if (a.ok() && b.ok() && a.movements[0].phases[0].bounce_used &&

@@ -21,7 +21,7 @@ void expect_same_plan(const Plan& a, const Plan& b, const std::string& what) {
   for (size_t i = 0; i < a.movements.size(); ++i) {
     const MovementResult &x = a.movements[i], &y = b.movements[i];
     const std::string where = what + " movement " + x.name;
-    EXPECT_EQ(x.ok, y.ok) << where;
+    EXPECT_EQ(x.ok(), y.ok()) << where;
     EXPECT_EQ(x.strategy, y.strategy) << where;
     EXPECT_EQ(x.failure_reason, y.failure_reason) << where;
     EXPECT_EQ(x.nlps_reused, y.nlps_reused) << where;

@@ -70,8 +70,8 @@ TEST(Deadline, APassedDeadlineFailsTheMovementWholeAndTheResultReadsBack) {
   const Plan plan = plan_task(problem, PlanOptions{.deadline_ms = 1e-6});
   ASSERT_EQ(plan.movements.size(), 1u);  // the task stops at the first movement
   const MovementResult& m = plan.movements[0];
-  EXPECT_FALSE(m.ok);
-  EXPECT_TRUE(m.deadline_passed);
+  EXPECT_FALSE(m.ok());
+  EXPECT_TRUE(m.deadline_passed());
   EXPECT_TRUE(m.phases.empty());
   EXPECT_TRUE(m.nlps.empty());
   EXPECT_EQ(m.name, problem.task[0].name);
@@ -81,7 +81,7 @@ TEST(Deadline, APassedDeadlineFailsTheMovementWholeAndTheResultReadsBack) {
   EXPECT_NE(json.find("\"status\": \"deadline\""), std::string::npos) << json.substr(0, 400);
   const ResultDocument doc = read_result_string(json, "deadline.json");
   ASSERT_EQ(doc.plan.movements.size(), 1u);
-  EXPECT_TRUE(doc.plan.movements[0].deadline_passed);
+  EXPECT_TRUE(doc.plan.movements[0].deadline_passed());
   EXPECT_THROW(plan_task(problem, PlanOptions{.deadline_ms = 0.0}), std::invalid_argument);
   EXPECT_THROW(plan_task(problem, PlanOptions{.deadline_ms = -5.0}), std::invalid_argument);
 }

@@ -37,9 +37,9 @@ TEST(PlannerProperty, RandomReachableMovesAreCheckedOrExplained) {
     problem.scene.targets[0].X_WT = d.X_WF[kin.palm_frame()];
     const Plan plan = plan_task(problem);
     const MovementResult& m = plan.movements.at(0);
-    if (!m.ok) {
+    if (!m.ok()) {
       ++failed;
-      std::cout << "case " << i << " failed in " << m.failure_phase << " (" << m.failure_nlp
+      std::cout << "case " << i << " failed in " << m.failure_phase << " (" << m.failure_nlp()
                 << "): " << m.failure_reason << "\n";
       EXPECT_FALSE(m.failure_phase.empty()) << "case " << i;
       EXPECT_FALSE(m.failure_reason.empty()) << "case " << i;

@@ -26,7 +26,7 @@ TEST(PlannerRetries, APickWhoseApproachFailsTakesAnotherTargetPosture) {
   const Plan plan = plan_task(problem);
   ASSERT_FALSE(plan.movements.empty());
   const MovementResult& pick = plan.movements[0];
-  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  ASSERT_TRUE(pick.ok()) << pick.failure_phase << ": " << pick.failure_reason;
   ASSERT_TRUE(plan.ok()) << plan.movements.back().name << ": " << plan.movements.back().failure_reason;
   // The paper's three target postures, then seeded ones: more than three target NLPs.
   int targets = 0;
@@ -45,9 +45,9 @@ TEST(PlannerRetries, AnIdenticalNlpIsSolvedOnlyOnce) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 3u);
   const MovementResult& home = plan.movements[2];
-  ASSERT_FALSE(home.ok);
+  ASSERT_FALSE(home.ok());
   EXPECT_EQ(home.failure_phase, "transport");
-  EXPECT_EQ(home.failure_nlp, "bounce posture");
+  EXPECT_EQ(home.failure, FailureKind::kBouncePosture) << to_string(home.failure);
   EXPECT_NE(home.failure_reason.find("no bounce can clear it"), std::string::npos)
       << home.failure_reason;
   EXPECT_GE(home.nlps_reused, 1);

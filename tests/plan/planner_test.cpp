@@ -179,10 +179,10 @@ TEST(Planner, UnreachableTargetFailsWithMovementPhaseAndReason) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 1u);
   const MovementResult& m = plan.movements[0];
-  EXPECT_FALSE(m.ok);
+  EXPECT_FALSE(m.ok());
   EXPECT_TRUE(m.phases.empty()) << "a failed movement hands out no trajectory";
   EXPECT_EQ(m.failure_phase, "transport");
-  EXPECT_EQ(m.failure_nlp, "target posture");
+  EXPECT_EQ(m.failure, FailureKind::kTargetPosture) << to_string(m.failure);
   EXPECT_NE(m.failure_reason.find("unreachable"), std::string::npos) << m.failure_reason;
 }
 
@@ -209,9 +209,9 @@ TEST(Planner, TargetPostureBehindAnObstacleIsFoundFromThePostureThatReachesThePo
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);
   const MovementResult& place = plan.movements[1];
-  EXPECT_FALSE(place.ok);
+  EXPECT_FALSE(place.ok());
   EXPECT_EQ(place.failure_phase, "transport");
-  EXPECT_NE(place.failure_nlp, "target posture") << place.failure_reason;
+  EXPECT_NE(place.failure, FailureKind::kTargetPosture) << place.failure_reason;
   EXPECT_NE(place.failure_reason.find("obstacle"), std::string::npos) << place.failure_reason;
   const NlpRecord* target = nullptr;
   for (const NlpRecord& r : place.nlps)
@@ -229,11 +229,11 @@ TEST(Planner, AFailedBounceSaysWhereTheDirectMovementIsLastShort) {
   const Problem problem = obstacle_study_lowered_100_mm("T1O2TY");
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);
-  EXPECT_TRUE(plan.movements[0].ok) << plan.movements[0].failure_reason;
+  EXPECT_TRUE(plan.movements[0].ok()) << plan.movements[0].failure_reason;
   const MovementResult& place = plan.movements[1];
-  ASSERT_FALSE(place.ok);
+  ASSERT_FALSE(place.ok());
   EXPECT_EQ(place.failure_phase, "transport");
-  EXPECT_EQ(place.failure_nlp, "bounce posture");
+  EXPECT_EQ(place.failure, FailureKind::kBouncePosture) << to_string(place.failure);
   const std::string& why = place.failure_reason;
   const std::string key = "last short at tau = ";
   const size_t at = why.find(key);
@@ -329,7 +329,7 @@ TEST(Planner, EveryScenarioTheDocsShowPlans) {
       const Problem problem = read_scenario_string(block, name, docs.string());
       const Plan plan = plan_task(problem);
       for (const MovementResult& m : plan.movements)
-        EXPECT_TRUE(m.ok) << name << ": " << m.name << ": " << m.failure_reason;
+        EXPECT_TRUE(m.ok()) << name << ": " << m.name << ": " << m.failure_reason;
       ASSERT_TRUE(plan.ok()) << name;
       const VerifyReport r = verify_plan(problem, plan);
       EXPECT_TRUE(r.clean()) << name;

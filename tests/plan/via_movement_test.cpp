@@ -177,7 +177,7 @@ TEST(ViaMovement, PlansAMotionBenchMakerCageProblemTheBounceCannot) {
   p.settings.via_postures = false;
   const Plan paper = plan_task(p);
   ASSERT_FALSE(paper.ok());
-  EXPECT_EQ(paper.movements[0].failure_nlp, "bounce posture");
+  EXPECT_EQ(paper.movements[0].failure, FailureKind::kBouncePosture);
   p.settings.via_postures = true;
   const auto t0 = std::chrono::steady_clock::now();
   const Plan plan = plan_task(p);

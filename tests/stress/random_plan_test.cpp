@@ -95,7 +95,7 @@ std::vector<std::string> non_finite_outputs(const Problem& problem, const Plan& 
 std::string failure_kind(const MovementResult& m) {
   std::string reason = m.failure_reason.substr(0, m.failure_reason.find(':'));
   if (reason.size() > 60) reason = reason.substr(0, 60) + "…";
-  return m.name + " " + m.failure_phase + " / " + (m.failure_nlp.empty() ? "-" : m.failure_nlp) +
+  return m.name + " " + m.failure_phase + " / " + (m.failure_nlp().empty() ? "-" : m.failure_nlp()) +
          ": " + reason;
 }
 
@@ -155,7 +155,7 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
       verify_ms.push_back(report.verify_ms);
       for (std::size_t k = 0; k < plan.movements.size(); ++k) {
         const MovementResult& m = plan.movements[k];
-        if (m.ok) {
+        if (m.ok()) {
           ++ok_by_movement[m.name];
           for (const std::string& v : independent_violations(report, k))
             ADD_FAILURE() << label << ": planned ok but " << v;
@@ -165,7 +165,7 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
         EXPECT_FALSE(m.failure_phase.empty()) << label << ": " << m.name;
         EXPECT_FALSE(m.failure_reason.empty()) << label << ": " << m.name;
         std::cout << label << ": " << m.name << " failed in " << m.failure_phase << " ("
-                  << m.failure_nlp << "): " << m.failure_reason.substr(0, 300) << "\n";
+                  << m.failure_nlp() << "): " << m.failure_reason.substr(0, 300) << "\n";
       }
       if (plan.ok() && static_cast<int>(plan.movements.size()) == movements) ++scenarios_ok;
       if (const char* dump = std::getenv("HUMP_STRESS_DUMP");

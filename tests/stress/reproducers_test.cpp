@@ -26,7 +26,7 @@ int expect_checked(const std::string& name) {
   int ok = 0;
   for (std::size_t k = 0; k < plan.movements.size(); ++k) {
     const MovementResult& m = plan.movements[k];
-    if (!m.ok) {
+    if (!m.ok()) {
       EXPECT_FALSE(m.failure_phase.empty()) << name << "/" << m.name;
       EXPECT_FALSE(m.failure_reason.empty()) << name << "/" << m.name;
       continue;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "hump/io/input_error.hpp"
 #include "hump/io/result_json.hpp"
@@ -71,7 +72,7 @@ TEST(ResultReader, ReadsBackThePlanItWasWrittenFrom) {
     const MovementResult &a = f.plan.movements[m], &b = doc.plan.movements[m];
     EXPECT_EQ(a.name, b.name);
     EXPECT_EQ(a.type, b.type);
-    EXPECT_EQ(a.ok, b.ok);
+    EXPECT_EQ(a.ok(), b.ok());
     EXPECT_EQ(a.solve_ms, b.solve_ms);
     EXPECT_TRUE(same(a.measures.njs, b.measures.njs));
     EXPECT_EQ(a.measures.nmu, b.measures.nmu);
@@ -148,6 +149,69 @@ TEST(ResultReader, ReadsBackAViaPhaseAndTheStrategy) {
   json j = json::parse(result_to_json(f.problem, plan));
   j["movements"][0]["phases"][0]["via"] = nullptr;
   EXPECT_NE(std::string(read_error(j.dump()).what()).find("via"), std::string::npos);
+}
+
+// The result format keeps a failure's kind as its "nlp" text, and the reason for the kinds
+// without one: every kind the planner gives reads back as itself.
+TEST(ResultReader, EveryFailureKindReadsBackAsItself) {
+  const std::vector<std::pair<FailureKind, std::string>> failures = {
+      {FailureKind::kTaskInput, "no target named shelf"},
+      {FailureKind::kHandPosture, "the object is wider than the hand opens"},
+      {FailureKind::kTargetPosture, "target unreachable"},
+      {FailureKind::kTiming, "timing law: no_steps"},
+      {FailureKind::kHandOff, "hand-off: joint 3 starts at 0.2 rad/s"},
+      {FailureKind::kCollision, "dense check: clearance f1#0 / table short by 1 mm"},
+      {FailureKind::kCollision, "direct movement fails the check and obstacle avoidance is off: x"},
+      {FailureKind::kBouncePosture, "no collision-free bounce posture (infeasible)"},
+      {FailureKind::kViaPostures, "no guide path"},
+      {FailureKind::kDeadline, "the deadline of 5 ms passed"}};
+  for (const auto& [kind, reason] : failures) {
+    Plan plan = fixture().plan;
+    plan.movements.resize(1);
+    MovementResult& m = plan.movements[0];
+    m.failure = kind;
+    m.failure_phase = kind == FailureKind::kDeadline ? "" : "transport";
+    m.failure_reason = reason;
+    m.phases.clear();
+    const ResultDocument doc =
+        read_result_string(result_to_json(fixture().problem, plan), "failed.json");
+    ASSERT_EQ(doc.plan.movements.size(), 1u);
+    const MovementResult& back = doc.plan.movements[0];
+    EXPECT_EQ(back.failure, kind) << to_string(kind) << " read back as " << to_string(back.failure);
+    EXPECT_EQ(back.failure_reason, reason);
+    EXPECT_EQ(back.failure_nlp(), m.failure_nlp());
+  }
+}
+
+TEST(ResultReader, AFailureNlpThatNamesNoKindIsNamedAtItsKey) {
+  Plan plan = fixture().plan;
+  plan.movements.resize(1);
+  plan.movements[0].failure = FailureKind::kTargetPosture;
+  plan.movements[0].failure_phase = "transport";
+  plan.movements[0].phases.clear();
+  json j = json::parse(result_to_json(fixture().problem, plan));
+  j["movements"][0]["failure"]["nlp"] = "grasp posture";
+  const InputError e = read_error(j.dump(1));
+  EXPECT_EQ(e.field(), "movements[0].failure.nlp");
+  EXPECT_NE(std::string(e.what()).find("\"target posture\""), std::string::npos) << e.what();
+}
+
+TEST(FailureKind, NamesAreSnakeCaseAndTheNlpFieldsTellTheKindsApart) {
+  std::set<std::string> names, nlps;
+  int with_nlp = 0;
+  for (int k = 0; k <= static_cast<int>(FailureKind::kDeadline); ++k) {
+    const auto kind = static_cast<FailureKind>(k);
+    const std::string name(to_string(kind));
+    EXPECT_EQ(name.find_first_not_of("abcdefghijklmnopqrstuvwxyz_"), std::string::npos) << name;
+    names.insert(name);
+    if (!failure_nlp_field(kind).empty()) {
+      ++with_nlp;
+      nlps.insert(std::string(failure_nlp_field(kind)));
+    }
+  }
+  EXPECT_EQ(names.size(), static_cast<size_t>(FailureKind::kDeadline) + 1);
+  EXPECT_EQ(nlps.size(), static_cast<size_t>(with_nlp));
+  EXPECT_EQ(failure_nlp_field(FailureKind::kBouncePosture), "bounce posture");
 }
 
 TEST(ResultReader, IgnoresKeysItDoesNotKnow) {

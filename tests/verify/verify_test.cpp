@@ -254,7 +254,7 @@ TEST(VerifyExamples, WithoutApproachesAndRetreatsTheContactWindowsMoveToTheTrans
     MovementResult mr;
     mr.name = problem.task[m].name;
     mr.type = problem.task[m].type;
-    mr.ok = true;
+    mr.failure = FailureKind::kNone;
     const Phase phase = Phase::direct(JointState::at_rest(stops[m]), JointState::at_rest(stops[m + 1]), 20.0);
     mr.phases.push_back(PhaseResult{"transport", phase, {}, clock, {}, {}, false, 0.0, ""});
     clock += phase.duration();
@@ -500,7 +500,7 @@ TEST(VerifyInputs, APlanOfAnotherTaskIsRejectedAndAFailedMovementHasNothingToChe
   EXPECT_THROW(verify_plan(p.problem, renamed), std::invalid_argument);
 
   Plan failed = p.plan;
-  failed.movements[0].ok = false;
+  failed.movements[0].failure = FailureKind::kTargetPosture;
   failed.movements[0].phases.clear();
   failed.movements[0].failure_reason = "target unreachable";
   const VerifyReport r = verify_plan(p.problem, failed);

@@ -8,9 +8,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
 
 #include "hump/plan/problem.hpp"
 #include "hump/plan/settings.hpp"
+#include "hump/robot/collision.hpp"
 #include "hump/robot/robot_model.hpp"
 #include "hump/scene/scene.hpp"
 
@@ -42,6 +46,18 @@ struct PowerGrasp {
   Eigen::VectorXd release;     ///< after a release: the same extra aperture as the pre-shape
   /// While carrying the hand does not move: the held posture is the grasp posture.
   const Eigen::VectorXd& held() const { return grasp; }
+};
+
+/// An object in the hand while a task runs: which, where it sits in the palm frame, and the
+/// grasp that holds it. The planner, verify and the baselines each track it (verify and the
+/// baselines re-derive it from the problem on their own, see their headers).
+struct HeldObject {
+  std::string object;  ///< its name in the scene
+  Eigen::Isometry3d X_PO = Eigen::Isometry3d::Identity();  ///< its pose in the palm frame
+  PowerGrasp grasp;
+  /// Spheres covering it, attached to the palm frame (cover_held_object): the planner's
+  /// clearances; empty where the true shapes are used (verify, the baselines).
+  std::vector<CollisionSphere> spheres;
 };
 
 /// The power grasp of an object `object_width` m wide with the robot's hand, with

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hump/metrics/measures.hpp"
@@ -54,18 +55,47 @@ struct TiltRecord {
   double largest = 0.0;  ///< the largest PhaseResult::held_tilt over the movement (rad)
 };
 
+/// What stopped a movement (MovementResult::failure), or kNone when it planned.
+enum class FailureKind {
+  kNone,            ///< the movement planned
+  kNotPlanned,      ///< not planned at all (a default MovementResult)
+  kTaskInput,       ///< the task names what the scene lacks: an object, a target, a held object
+  kHandPosture,     ///< no power grasp of the object
+  kTargetPosture,   ///< no target posture (5)–(11) for a phase's end
+  kTiming,          ///< the timing law (32)–(37) found no duration
+  kHandOff,         ///< the transport cannot take over the previous retreat's end velocity
+  kCollision,       ///< a dense check failed where nothing repairs it: an approach or retreat,
+                    ///< or a direct transport with obstacle avoidance off
+  kBouncePosture,   ///< no bounce posture (23) makes the transport pass the dense check
+  kViaPostures,     ///< no transport through via-postures either
+  kDeadline,        ///< the caller's deadline (PlanOptions::deadline_ms) passed
+};
+
+/// snake_case name: "none", "not_planned", "task_input", "hand_posture", "target_posture",
+/// "timing", "hand_off", "collision", "bounce_posture", "via_postures", "deadline".
+std::string_view to_string(FailureKind kind);
+
+/// The result format's failure "nlp" field for a kind (docs/result-format.md): "target
+/// posture", "bounce posture", "via postures", "hand posture", "timing", "hand-off"; empty for
+/// the kinds that involve no NLP or step of their own (task input, collision, deadline).
+std::string_view failure_nlp_field(FailureKind kind);
+
 struct MovementResult {
   std::string name;
   MovementType type = MovementType::kMove;
-  bool ok = false;
-  /// When !ok: the failing phase, NLP and reason ("target unreachable", "no collision-free
-  /// bounce posture", "solver status …", "dense check: …").
+  /// kNone when the movement planned; else what stopped it, with the phase and the reason.
+  FailureKind failure = FailureKind::kNotPlanned;
+  /// When !ok(): the failing phase ("transport", "approach", "retreat"; empty for a deadline)
+  /// and the reason ("target unreachable", "no collision-free bounce posture", "dense
+  /// check: …").
   std::string failure_phase;
-  std::string failure_nlp;
   std::string failure_reason;
+  bool ok() const { return failure == FailureKind::kNone; }
   /// The caller's deadline (PlanOptions::deadline_ms) passed while this movement was planned:
   /// status "deadline", no phases; the task stops here.
-  bool deadline_passed = false;
+  bool deadline_passed() const { return failure == FailureKind::kDeadline; }
+  /// The result format's "nlp" of the failure (failure_nlp_field).
+  std::string failure_nlp() const { return std::string(failure_nlp_field(failure)); }
   /// How the transport was made: "direct", "bounce" (a bounce posture, (23)) or "via(k)"
   /// (k via-postures, docs/via-postures.md); empty for a failed movement.
   std::string strategy;
@@ -90,12 +120,19 @@ struct MovementResult {
   std::optional<TiltRecord> tilt;
 };
 
+/// Where a failed movement stopped: its phase, and the NLP or step in parentheses when there
+/// is one ("transport (bounce posture)", "approach").
+std::string failure_where(const std::string& phase, FailureKind kind);
+std::string failure_where(const MovementResult& m);
+/// failure_where(m) + ": " + the reason.
+std::string failure_text(const MovementResult& m);
+
 struct Plan {
   std::vector<MovementResult> movements;
   double solve_ms = 0.0;  ///< sum of the movements' solve_ms (ms)
   bool ok() const {
     for (const auto& m : movements)
-      if (!m.ok) return false;
+      if (!m.ok()) return false;
     return !movements.empty();
   }
 };

@@ -3,7 +3,9 @@
 // no code shared with the planner's collision model), against the joint position, velocity and
 // acceleration limits, for jumps between phases and movements, and for the final pose of each
 // phase against the pose the task asks for. What is checked and with which tolerances:
-// docs/verify.md.
+// docs/verify.md. Independent on purpose: what the hand holds, and where each phase must end,
+// are re-derived here from the problem and the plan, not taken from the planner (they share
+// only the types, e.g. HeldObject), so a planner error cannot hide itself.
 #pragma once
 
 #include <Eigen/Core>
