@@ -37,6 +37,7 @@ struct Failure {
   FailureKind kind = FailureKind::kNotPlanned;
   std::string reason;
   double direct_shortfall = 0.0;  // m: how far the direct transport fell short of a clearance
+  bool beyond_reach = false;      // a target posture farther from the shoulder than the arm reaches
 };
 
 // Where the task stands between two movements: the arm's state, the scene as the movements

@@ -90,6 +90,7 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
   if (!r.ok()) {
     fail = {phase, FailureKind::kTargetPosture,
             std::string("target ") + std::string(to_string(r.status)) + (r.message.empty() ? "" : ": " + r.message)};
+    fail.beyond_reach = r.beyond_reach;
     return std::nullopt;
   }
   return r.posture;
@@ -108,7 +109,7 @@ TargetPostureRequest TargetChoices::request(std::optional<Eigen::VectorXd> initi
 void TargetChoices::solve_seeds(MovementResult& m) {
   seeded_ = true;
   // Beyond the arm's reach no start helps.
-  if (first_failure_.reason.find("the arm reaches") != std::string::npos) return;
+  if (first_failure_.beyond_reach) return;
   const PlannerSettings s = alternative_settings(settings_);
   Eigen::VectorXd reference = start_;
   reference.tail(hand_.size()) = hand_;

@@ -518,6 +518,7 @@ TargetPostureResult solve_target_posture(const TargetPostureRequest& request,
                               " m from the shoulder; the arm reaches " + fmt(reach) + " m";
       result.solve.status = result.record.status = SolveStatus::kInfeasible;
       result.solve.message = "not solved: " + why;
+      result.beyond_reach = true;
       return finish(TargetPostureStatus::kUnreachable, why);
     }
   }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/ipopt_required.hpp"
 #include "../support/cli_run.hpp"
 #include "hump/bench/bench.hpp"
 #include "hump/io/scenario_file.hpp"
@@ -142,6 +143,7 @@ TEST(BenchLibrary, BaselinesOfALaterMovementStartFromHumpsPlanEvenWhenHumpIsNotB
 // CliPlan.SolverOptionSetsTheBackendOfEveryNlp), and their ratios are to "hump", the reference,
 // even when it is listed after them.
 TEST(BenchLibrary, HumpSolverVariantsPlanWithTheirBackendAndCompareToHump) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const Problem problem = read_scenario_file(scenario("move_free"));
   BenchOptions o;
   o.trials = 1;

@@ -16,6 +16,7 @@
 #include "hump/io/result_reader.hpp"
 #include "hump/robot/aros.hpp"
 #include "hump/robot/kinematics.hpp"
+#include "hump/solve/backends.hpp"
 
 namespace hump {
 namespace {
@@ -180,6 +181,12 @@ TEST(CliPlan, SolverOptionSetsTheBackendOfEveryNlp) {
   for (const std::string backend : {"ipopt", "dense"}) {
     const std::string out = (dir / (backend + ".json")).string();
     const CliRun r = run_cli("plan " + scenario + " --solver " + backend + " -q -o " + out);
+    if (backend == "ipopt" && !ipopt_available()) {  // a build without IPOPT refuses it
+      EXPECT_EQ(r.exit_code, 2) << r.out;
+      EXPECT_NE(r.out.find("HUMP_WITH_IPOPT=OFF"), std::string::npos) << r.out;
+      EXPECT_FALSE(std::filesystem::exists(out));
+      continue;
+    }
     ASSERT_EQ(r.exit_code, 0) << r.out;
     std::ifstream in(out);
     const nlohmann::json j = nlohmann::json::parse(in);

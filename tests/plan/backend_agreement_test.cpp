@@ -7,6 +7,7 @@
 #include <iostream>
 #include <random>
 
+#include "../support/ipopt_required.hpp"
 #include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
 #include "hump/io/scenario_file.hpp"
@@ -36,6 +37,7 @@ bool no_worse(double dense, double ipopt) {
 }
 
 TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   Problem problem = read_scenario_file(scenario("drink_pick"));
   const Kinematics kin(problem.robot);
   KinematicsData d = kin.make_data();
@@ -95,6 +97,7 @@ TEST(BackendAgreementProperty, TargetPosturesAtRandomReachablePoses) {
 }
 
 TEST(BackendAgreement, ExampleScenariosPlanAlikeWithBothBackends) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   for (const char* name : {"move_free", "drink_pick", "pick_place_move"}) {
     Problem problem = read_scenario_file(scenario(name));
     use_backend(problem.settings, SolverBackend::kIpopt);
@@ -121,6 +124,7 @@ TEST(BackendAgreement, ExampleScenariosPlanAlikeWithBothBackends) {
 }
 
 TEST(BackendAgreementProperty, RandomMovesPastAnObstacle) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   Problem problem = read_scenario_file(scenario("move_free"));
   Object obstacle;
   obstacle.name = "post";

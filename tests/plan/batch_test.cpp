@@ -9,6 +9,7 @@
 #include "hump/plan/batch.hpp"
 #include "hump/plan/planner.hpp"
 #include "hump/plan/settings.hpp"
+#include "hump/solve/backends.hpp"
 
 namespace hump {
 namespace {
@@ -52,9 +53,11 @@ std::vector<Problem> batch() {
     out.push_back(load_example(name));
   // The paper's solver too: its solves are serialised, the plans must not notice.
   // (T1O1SN above fails its place: obstacle avoidance is off there.)
-  Problem ipopt = load_example("drink_pick.yaml");
-  apply_solver_choice(ipopt.settings, SolverChoice::kIpopt);
-  out.push_back(std::move(ipopt));
+  if (ipopt_available()) {  // in a build with IPOPT, one planned with it too
+    Problem ipopt = load_example("drink_pick.yaml");
+    apply_solver_choice(ipopt.settings, SolverChoice::kIpopt);
+    out.push_back(std::move(ipopt));
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include <iostream>
 #include <random>
 
+#include "../support/ipopt_required.hpp"
 #include "../support/example_problem.hpp"
 #include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
@@ -137,6 +138,7 @@ Agreement run_cases() {
 // 81 better (seed 7, 500). Before the
 // elastic rows (one start): 25 of 89 solved, 10 of 89 worse with the IPOPT fallback.
 TEST(BackendAgreementProperty, BouncePosturesOfRandomMovesPastAnObstacle) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const Agreement n = run_cases();
   RecordProperty("posed", n.posed);
   RecordProperty("ok_ipopt", n.ok_ipopt);

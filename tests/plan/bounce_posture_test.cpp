@@ -15,6 +15,8 @@
 #include "hump/robot/aros.hpp"
 #include "hump/trajectory/timing.hpp"
 
+#include "../support/ipopt_required.hpp"
+
 namespace hump {
 namespace {
 
@@ -226,6 +228,7 @@ TEST(BouncePostureProblem, JacobianStructureCoversOnlyTheJointsThatMoveTheSphere
 }
 
 TEST(BouncePostureProblem, IpoptDerivativeCheckerIsClean) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const Sweep sw;
   const ClearanceSet set = sw.clearances();
   for (MovementType type : {MovementType::kMove, MovementType::kPick}) {

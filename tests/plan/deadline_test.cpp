@@ -14,6 +14,7 @@
 #include "hump/io/result_json.hpp"
 #include "hump/io/result_reader.hpp"
 #include "hump/plan/planner.hpp"
+#include "hump/solve/backends.hpp"
 #include "hump/solve/deadline.hpp"
 #include "hump/solve/solver.hpp"
 
@@ -45,6 +46,7 @@ TEST(Deadline, NoneByDefaultAndScopesNest) {
 
 TEST(Deadline, EitherSolverStopsWithDeadlinePassed) {
   for (const SolverBackend backend : {SolverBackend::kDense, SolverBackend::kIpopt}) {
+    if (backend == SolverBackend::kIpopt && !ipopt_available()) continue;  // built without it
     SolverOptions o;
     o.backend = backend;
     test::BoundedQuadratic p;

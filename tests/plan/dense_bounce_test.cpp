@@ -9,6 +9,7 @@
 
 #include "hump/detail/phase_check.hpp"
 #include "hump/robot/kinematics.hpp"
+#include "../support/ipopt_required.hpp"
 #include "nlp_support.hpp"
 
 namespace hump {
@@ -63,6 +64,7 @@ void expect_dense_matches_ipopt(const Kinematics& kin, const ClearanceSet& cs, c
 }
 
 TEST(DenseBounce, ToyMoveFirstSolveMatchesIpopt) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const ToyMove& t = toy_move();
   ASSERT_TRUE(t.nlps.direct && t.nlps.bounce && t.nlps.clearances);
   ASSERT_TRUE(t.nlps.bounce_used_in_plan);
@@ -73,6 +75,7 @@ TEST(DenseBounce, ToyMoveFirstSolveMatchesIpopt) {
 // The repair as plan_transport makes it from IPOPT's first answer: the composite is timed, its
 // dense check's shortfall sets the margin, the constraints go 4× denser (1400+ screened rows).
 TEST(DenseBounce, ToyMoveRepairSolveMatchesIpopt) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const ToyMove& t = toy_move();
   ASSERT_TRUE(t.nlps.direct && t.nlps.bounce && t.nlps.clearances);
   const Kinematics kin(t.problem.robot);

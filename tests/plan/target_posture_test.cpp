@@ -11,6 +11,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "../support/ipopt_required.hpp"
 #include "../support/property_env.hpp"
 #include "../support/random_posture.hpp"
 #include "hump/detail/bounce_posture.hpp"
@@ -406,6 +407,7 @@ TargetPostureRequest reach_request(const RobotModel& robot, const Scene& scene,
 }
 
 TEST(SolveTargetPosture, IpoptDerivativeCheckerFindsNothing) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const RobotModel robot = make_aros(ArmSide::kRight);
   PlannerSettings settings;
   TargetPostureRequest request = reach_request(robot, workspace_scene(), settings);

@@ -5,6 +5,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "../support/ipopt_required.hpp"
 #include "../support/property_env.hpp"
 #include "hump/solve/solver.hpp"
 #include "test_problems.hpp"
@@ -63,9 +64,11 @@ TEST(SolveDense, BoundsOnlyAndUnconstrained) {
   BoundedQuadratic q;
   const SolveResult r = solve_dense(q, dense_options());
   ASSERT_TRUE(r) << r.message;
-  SolveResult ref = solve_ipopt(q, SolverOptions{});
-  ASSERT_TRUE(ref);
-  EXPECT_LT((r.x - ref.x).norm(), 1e-5);
+  if (ipopt_available()) {  // IPOPT's answer as the reference, where there is one
+    SolveResult ref = solve_ipopt(q, SolverOptions{});
+    ASSERT_TRUE(ref);
+    EXPECT_LT((r.x - ref.x).norm(), 1e-5);
+  }
   Rosenbrock rb;
   const SolveResult rr = solve_dense(rb, dense_options());
   ASSERT_TRUE(rr) << rr.message;
@@ -141,6 +144,7 @@ class HalfSpacesFarStart : public HalfSpaces {
 };
 
 TEST(SolveDense, StartFarOutsideTheFeasibleSetReachesIpoptsOptimum) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   for (const int m : {24, 200, 1000}) {
     HalfSpacesFarStart a(m), b(m);
     const SolveResult ref = solve_ipopt(a, SolverOptions{});
@@ -202,6 +206,7 @@ TEST(SolveDense, DerivativeCheckFlagsExactlyTheWrongEntry) {
 }
 
 TEST(SolveDense, WarmStartFromEitherBackendNeedsFewerIterations) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   Hs71 p;
   const SolveResult first = solve_ipopt(p, SolverOptions{});
   ASSERT_TRUE(first);
@@ -226,6 +231,7 @@ TEST(SolveDense, WarmStartFromEitherBackendNeedsFewerIterations) {
 // the same tolerance. At tol 1e-6 both stop ~1e-4 inside the active set (measured: 0.8–2.3e-4
 // from IPOPT at tol 1e-10), hence the 5e-4 on x against that tight reference.
 TEST(SolveDenseProperty, SameOptimumAsIpoptOnRandomPolytopes) {
+  HUMP_SKIP_WITHOUT_IPOPT();
   const int cases = test::property_cases(40);
   std::mt19937 rng(test::property_seed(11));
   std::uniform_int_distribution<int> rows(24, 1000);

@@ -205,6 +205,9 @@ struct TargetPostureResult {
   NlpRecord record;
   TargetPostureCheck check;    ///< at the solver's final x (clamped into the bounds)
   std::string message;         ///< why the status is not kOk (empty when it is)
+  /// kUnreachable by the reach test alone: the palm pose is farther from the shoulder than
+  /// arm_reach, so no other start can reach it.
+  bool beyond_reach = false;
   int rounds = 0;              ///< solves of the constraint generation (record sums them)
   int active_pairs = 0;        ///< clearance pairs in the last solve
   double total_ms = 0.0;       ///< wall clock of the whole call, diagnosis solve included
