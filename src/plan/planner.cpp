@@ -1,5 +1,6 @@
-// Algorithm 1 of the paper, movement by movement. Every phase: target posture NLP → closed
-// form → timing → (transport: bounce NLP when the direct movement collides) → dense check.
+// Algorithm 1 of the paper for one movement (plan_movement). Every phase: target posture NLP →
+// closed form → timing → (transport: bounce NLP when the direct movement collides) → dense
+// check. The task, and the repairs that plan a movement again, are plan_task.cpp's.
 #include "hump/plan/planner.hpp"
 
 #include <chrono>
