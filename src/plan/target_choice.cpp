@@ -88,8 +88,9 @@ std::optional<Eigen::VectorXd> target_posture(const Context& c, const std::strin
     r = solve_recorded(c, req, settings, m);
   }
   if (!r.ok()) {
-    fail = {phase, "target posture",
+    fail = {phase, FailureKind::kTargetPosture,
             std::string("target ") + std::string(to_string(r.status)) + (r.message.empty() ? "" : ": " + r.message)};
+    fail.beyond_reach = r.beyond_reach;
     return std::nullopt;
   }
   return r.posture;
@@ -108,7 +109,7 @@ TargetPostureRequest TargetChoices::request(std::optional<Eigen::VectorXd> initi
 void TargetChoices::solve_seeds(MovementResult& m) {
   seeded_ = true;
   // Beyond the arm's reach no start helps.
-  if (first_failure_.reason.find("the arm reaches") != std::string::npos) return;
+  if (first_failure_.beyond_reach) return;
   const PlannerSettings s = alternative_settings(settings_);
   Eigen::VectorXd reference = start_;
   reference.tail(hand_.size()) = hand_;
@@ -134,7 +135,7 @@ void TargetChoices::solve_seeds(MovementResult& m) {
   }
   std::stable_sort(found.begin(), found.end(),
                    [](const Answer& a, const Answer& b) { return a.cost < b.cost; });
-  for (std::size_t k = 0; k < found.size() && static_cast<int>(k) < kMaxSeededTargets; ++k)
+  for (std::size_t k = 0; k < found.size() && static_cast<int>(k) < repair::kMaxSeededTargets; ++k)
     alternatives_.push_back(std::move(found[k].q));
 }
 

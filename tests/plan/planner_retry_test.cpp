@@ -26,7 +26,7 @@ TEST(PlannerRetries, APickWhoseApproachFailsTakesAnotherTargetPosture) {
   const Plan plan = plan_task(problem);
   ASSERT_FALSE(plan.movements.empty());
   const MovementResult& pick = plan.movements[0];
-  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  ASSERT_TRUE(pick.ok()) << pick.failure_phase << ": " << pick.failure_reason;
   ASSERT_TRUE(plan.ok()) << plan.movements.back().name << ": " << plan.movements.back().failure_reason;
   // The paper's three target postures, then seeded ones: more than three target NLPs.
   int targets = 0;
@@ -45,9 +45,9 @@ TEST(PlannerRetries, AnIdenticalNlpIsSolvedOnlyOnce) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 3u);
   const MovementResult& home = plan.movements[2];
-  ASSERT_FALSE(home.ok);
+  ASSERT_FALSE(home.ok());
   EXPECT_EQ(home.failure_phase, "transport");
-  EXPECT_EQ(home.failure_nlp, "bounce posture");
+  EXPECT_EQ(home.failure, FailureKind::kBouncePosture) << to_string(home.failure);
   EXPECT_NE(home.failure_reason.find("no bounce can clear it"), std::string::npos)
       << home.failure_reason;
   EXPECT_GE(home.nlps_reused, 1);
@@ -81,7 +81,7 @@ TEST(PlannerRetries, ATransportThatTheHandOverCarriesPastALimitStopsBeforeTheApp
   const Plan plan = plan_task(problem);
   ASSERT_FALSE(plan.movements.empty());
   const MovementResult& pick = plan.movements[0];
-  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  ASSERT_TRUE(pick.ok()) << pick.failure_phase << ": " << pick.failure_reason;
   EXPECT_EQ(pick.strategy, "direct");
   expect_transport_stops_before_the_approach(problem, plan);
   EXPECT_TRUE(plan.ok()) << plan.movements.back().name << ": " << plan.movements.back().failure_reason;
@@ -96,7 +96,7 @@ TEST(PlannerRetries, AViaTransportStopsBeforeTheApproach) {
   const Plan plan = plan_task(problem);
   ASSERT_FALSE(plan.movements.empty());
   const MovementResult& pick = plan.movements[0];
-  ASSERT_TRUE(pick.ok) << pick.failure_phase << ": " << pick.failure_reason;
+  ASSERT_TRUE(pick.ok()) << pick.failure_phase << ": " << pick.failure_reason;
   EXPECT_EQ(pick.strategy.rfind("via(", 0), 0u) << pick.strategy;
   EXPECT_EQ(pick.phases[0].trajectory.kind(), PhaseKind::kVia);
   expect_transport_stops_before_the_approach(problem, plan);
@@ -111,7 +111,7 @@ TEST(PlannerRetries, AMarginRetryWithoutTargetPostureLeavesTheViaPosturesTheirTu
   const Plan plan = plan_task(problem);
   ASSERT_FALSE(plan.movements.empty());
   const MovementResult& pick = plan.movements[0];
-  ASSERT_TRUE(pick.ok) << pick.failure_phase << " (" << pick.failure_nlp << "): " << pick.failure_reason;
+  ASSERT_TRUE(pick.ok()) << pick.failure_phase << " (" << pick.failure_nlp() << "): " << pick.failure_reason;
   EXPECT_EQ(pick.strategy.rfind("via(", 0), 0u) << pick.strategy;
   const VerifyReport report = verify_plan(problem, plan);
   EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
@@ -148,7 +148,7 @@ TEST(PlannerRetries, ARetreatBounceThatDoesNotClearIsTriedOnABudget) {
   const Plan plan = plan_task(problem);
   ASSERT_EQ(plan.movements.size(), 2u);
   const MovementResult& place = plan.movements[1];
-  ASSERT_FALSE(place.ok);
+  ASSERT_FALSE(place.ok());
   EXPECT_EQ(place.failure_phase, "retreat");
   int retreat_bounces = 0;
   for (const NlpRecord& r : place.nlps)

@@ -223,7 +223,7 @@ TEST(RandomScenario, HomeIsClearOfTheObjectWhereverThePlannerPlacesIt) {
   const Plan plan = plan_task(s.problem);
   ASSERT_EQ(plan.movements.size(), 3u);
   for (const MovementResult& m : plan.movements)
-    EXPECT_TRUE(m.ok) << m.name << ": " << m.failure_phase << ": " << m.failure_reason;
+    EXPECT_TRUE(m.ok()) << m.name << ": " << m.failure_phase << ": " << m.failure_reason;
 }
 
 TEST(RandomCli, WritesFilesThatReadBackTheSameOnEveryRun) {
