@@ -49,12 +49,22 @@ Eigen::Vector3d sphere_center(const KinematicsData& data, const CollisionSphere&
 
 void sphere_jacobian(const Kinematics& kin, const KinematicsData& data, const CollisionSphere& s,
                      Eigen::Ref<Eigen::Matrix3Xd> J) {
-  Eigen::Matrix3Xd Jb(3, kin.dof());
   kin.point_jacobian(data, s.a.frame, world_point(data, s.a), J);
   J *= (1.0 - s.u);
   if (s.u != 0.0) {
-    kin.point_jacobian(data, s.b.frame, world_point(data, s.b), Jb);
-    J += s.u * Jb;
+    const auto add_b = [&](auto& Jb) {
+      kin.point_jacobian(data, s.b.frame, world_point(data, s.b), Jb);
+      J += s.u * Jb;
+    };
+    // On the stack for the robots there are (no allocation per call), on the heap beyond.
+    constexpr int kStackJoints = 32;
+    if (kin.dof() <= kStackJoints) {
+      Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kStackJoints> Jb(3, kin.dof());
+      add_b(Jb);
+    } else {
+      Eigen::Matrix3Xd Jb(3, kin.dof());
+      add_b(Jb);
+    }
   }
 }
 

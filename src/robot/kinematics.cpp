@@ -27,7 +27,10 @@ std::string_view key_point_name(int key) {
 }
 
 Eigen::Isometry3d dh_transform(const DhRow& row, double theta) {
-  const double ca = std::cos(row.alpha), sa = std::sin(row.alpha);
+  return dh_transform(row, std::cos(row.alpha), std::sin(row.alpha), theta);
+}
+
+Eigen::Isometry3d dh_transform(const DhRow& row, double ca, double sa, double theta) {
   const double ct = std::cos(theta), st = std::sin(theta);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   auto& M = T.matrix();
@@ -98,6 +101,7 @@ Kinematics::Kinematics(const RobotModel& model)
     for (int f = 0; f < frame_count(); ++f)
       for (int a = f; a >= 0; a = frames_[a].parent)
         if (frames_[a].joint >= 0) chains_[f].push_back(a);
+    cache_dh_constants();
     return;
   }
   if (arm_dof_ < 5) throw std::invalid_argument("Kinematics: an arm needs at least 5 joints");
@@ -139,6 +143,21 @@ Kinematics::Kinematics(const RobotModel& model)
   palm_frame_ = palm;
   hand_frames_.assign(frames_.size(), false);
   for (int f = palm; f < frame_count(); ++f) hand_frames_[static_cast<std::size_t>(f)] = true;
+  cache_dh_constants();
+}
+
+void Kinematics::cache_dh_constants() {
+  cos_alpha_.assign(frames_.size(), 1.0);
+  sin_alpha_.assign(frames_.size(), 0.0);
+  fixed_dh_.assign(frames_.size(), Eigen::Isometry3d::Identity());
+  for (std::size_t f = 0; f < frames_.size(); ++f) {
+    const KinematicFrame& fr = frames_[f];
+    if (fr.chain) continue;
+    cos_alpha_[f] = std::cos(fr.row.alpha);
+    sin_alpha_[f] = std::sin(fr.row.alpha);
+    if (fr.joint < 0)
+      fixed_dh_[f] = dh_transform(fr.row, cos_alpha_[f], sin_alpha_[f], fr.row.theta_offset);
+  }
 }
 
 KinematicsData Kinematics::make_data() const {
@@ -148,12 +167,21 @@ KinematicsData Kinematics::make_data() const {
 }
 
 void Kinematics::forward(const Eigen::VectorXd& q, KinematicsData& data) const {
+  forward(q, data, {});
+}
+
+void Kinematics::forward(const Eigen::VectorXd& q, KinematicsData& data,
+                         const std::vector<bool>& frames) const {
   if (q.size() != dof_)
     throw std::invalid_argument("Kinematics::forward: posture has " + std::to_string(q.size()) +
                                 " values, expected " + std::to_string(dof_));
+  if (!frames.empty() && frames.size() != frames_.size())
+    throw std::invalid_argument("Kinematics::forward: " + std::to_string(frames.size()) +
+                                " frame flags, expected " + std::to_string(frames_.size()));
   if (data.X_WF.size() != frames_.size()) data = make_data();
   data.X_WF[0] = base_pose_;
   for (int f = 1; f < frame_count(); ++f) {
+    if (!frames.empty() && !frames[static_cast<std::size_t>(f)]) continue;
     const KinematicFrame& fr = frames_[f];
     if (fr.chain) {
       data.X_WF[f] = data.X_WF[fr.parent] * fr.origin;
@@ -161,10 +189,21 @@ void Kinematics::forward(const Eigen::VectorXd& q, KinematicsData& data) const {
         data.X_WF[f] = data.X_WF[f] * joint_motion(fr.axis, fr.prismatic, fr.coupling * q[fr.joint]);
       continue;
     }
-    double theta = fr.row.theta_offset;
-    if (fr.joint >= 0) theta += fr.coupling * q[fr.joint];
-    data.X_WF[f] = data.X_WF[fr.parent] * dh_transform(fr.row, theta);
+    if (fr.joint < 0) {
+      data.X_WF[f] = data.X_WF[fr.parent] * fixed_dh_[f];
+      continue;
+    }
+    const double theta = fr.row.theta_offset + fr.coupling * q[fr.joint];
+    data.X_WF[f] = data.X_WF[fr.parent] * dh_transform(fr.row, cos_alpha_[f], sin_alpha_[f], theta);
   }
+}
+
+std::vector<bool> Kinematics::frames_up_to(const std::vector<int>& leaves) const {
+  std::vector<bool> out(frames_.size(), false);
+  for (int leaf : leaves)
+    for (int f = leaf; f >= 0 && !out[static_cast<std::size_t>(f)]; f = frames_[f].parent)
+      out[static_cast<std::size_t>(f)] = true;
+  return out;
 }
 
 void Kinematics::point_jacobian(const KinematicsData& data, int frame, const Eigen::Vector3d& p_W,

@@ -70,6 +70,50 @@ TEST(ArosKinematics, FramesAreRigidTransforms) {
   }
 }
 
+TEST(ArosKinematics, EveryFrameIsItsRowTransformTimesItsParentBitForBit) {
+  // forward() caches cos α, sin α and the joint-free transforms: the frames must still be
+  // exactly X_parent · dh_transform(row, θ) of the row's own angles.
+  const RobotModel m = make_aros(ArmSide::kRight);
+  const Kinematics kin(m);
+  KinematicsData d = kin.make_data();
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = test::random_posture(m, rng);
+    kin.forward(q, d);
+    for (int f = 1; f < kin.frame_count(); ++f) {
+      const KinematicFrame& fr = kin.frame(f);
+      const double theta = fr.row.theta_offset + (fr.joint >= 0 ? fr.coupling * q[fr.joint] : 0.0);
+      const Eigen::Isometry3d expected = d.X_WF[fr.parent] * dh_transform(fr.row, theta);
+      EXPECT_TRUE((d.X_WF[f].matrix().array() == expected.matrix().array()).all()) << "frame " << f;
+    }
+  }
+}
+
+TEST(ArosKinematics, FlaggedFramesGetTheFullForwardValuesAndTheOthersAreLeftAlone) {
+  const RobotModel m = make_aros(ArmSide::kRight);
+  const Kinematics kin(m);
+  const int tip = kin.key_frame(finger_point(1, kTip));
+  const std::vector<bool> flags = kin.frames_up_to({kin.palm_frame(), tip});
+  ASSERT_EQ(flags.size(), static_cast<size_t>(kin.frame_count()));
+  for (int f = tip; f >= 0; f = kin.frame(f).parent) EXPECT_TRUE(flags[static_cast<size_t>(f)]);
+  EXPECT_FALSE(flags[static_cast<size_t>(kin.key_frame(finger_point(0, kTip)))]);
+  std::mt19937 rng(6);
+  KinematicsData full = kin.make_data(), part = kin.make_data();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = test::random_posture(m, rng);
+    kin.forward(q, full);
+    const KinematicsData before = part;
+    kin.forward(q, part, flags);
+    for (int f = 0; f < kin.frame_count(); ++f) {
+      const auto& got = part.X_WF[static_cast<size_t>(f)].matrix();
+      const auto& want = (flags[static_cast<size_t>(f)] ? full : before).X_WF[static_cast<size_t>(f)].matrix();
+      EXPECT_TRUE((got.array() == want.array()).all()) << "frame " << f;
+    }
+  }
+  EXPECT_THROW(kin.forward(Eigen::VectorXd::Zero(m.dof()), part, std::vector<bool>(2, true)),
+               std::invalid_argument);
+}
+
 TEST(BarrettFingers, SegmentLengthsFollowTheHandParameters) {
   const RobotModel m = make_aros(ArmSide::kRight);
   const Kinematics kin(m);

@@ -68,6 +68,12 @@ class Kinematics {
   KinematicsData make_data() const;
   /// World poses of every frame at posture q (rad, size dof()).
   void forward(const Eigen::VectorXd& q, KinematicsData& data) const;
+  /// forward() of the flagged frames only (frames_up_to: every flagged frame's parent is
+  /// flagged too), with the same values; the others keep theirs. Empty: every frame.
+  void forward(const Eigen::VectorXd& q, KinematicsData& data,
+               const std::vector<bool>& frames) const;
+  /// Flags of the frames `leaves` and their ancestors, for forward().
+  std::vector<bool> frames_up_to(const std::vector<int>& leaves) const;
 
   /// World position of a key point (m) after forward().
   Eigen::Vector3d point(const KinematicsData& data, int key) const {
@@ -91,6 +97,11 @@ class Kinematics {
   std::vector<std::vector<int>> chains_;  ///< per frame: ancestors with a joint, incl. itself
   std::vector<int> key_frames_;
   std::vector<bool> hand_frames_;
+  /// Per D-H frame, what does not depend on q: cos α and sin α of its row, and for a frame
+  /// without a joint its whole transform (forward() then multiplies only).
+  std::vector<double> cos_alpha_, sin_alpha_;
+  std::vector<Eigen::Isometry3d> fixed_dh_;
+  void cache_dh_constants();
   Eigen::Isometry3d base_pose_ = Eigen::Isometry3d::Identity();
   int palm_frame_ = 0;
   int arm_dof_ = 0;
@@ -99,6 +110,8 @@ class Kinematics {
 
 /// The modified D-H transform of one row at joint angle theta (rad).
 Eigen::Isometry3d dh_transform(const DhRow& row, double theta);
+/// The same with cos α and sin α of the row given (the same bits as dh_transform).
+Eigen::Isometry3d dh_transform(const DhRow& row, double cos_alpha, double sin_alpha, double theta);
 
 /// A chain frame's motion: a turn by `value` rad about `axis` or a shift by `value` m along it.
 Eigen::Isometry3d joint_motion(const Eigen::Vector3d& axis, bool prismatic, double value);
