@@ -423,6 +423,15 @@ void BouncePostureProblem::update_working_structure() {
   active_samples_.clear();
   for (int j = 0; j < samples(); ++j)
     if (used[j]) active_samples_.push_back(j);
+  // The frames the working rows read: their spheres' (both ends) and the upright frame.
+  std::vector<int> leaves;
+  for (int r = 0; r < clearance_rows(); ++r) {
+    const CollisionSphere& sp = clearances_.spheres()[clearances_.pairs()[working(r).pair].sphere];
+    leaves.push_back(sp.a.frame);
+    leaves.push_back(sp.b.frame);
+  }
+  if (!upright_samples_.empty()) leaves.push_back(clearances_.upright()->frame);
+  frames_used_ = kin_.frames_up_to(leaves);
   y_ = Eigen::VectorXd();  // forget the cached point
   jacobian_current_ = false;
 }
@@ -537,13 +546,18 @@ void BouncePostureProblem::new_point(const Eigen::VectorXd& y) {
                                 std::to_string(num_variables()));
   y_ = y;
   theta_b_ = bounce_posture(y);
-  for (int j : active_samples_) kin_.forward(composite(j, theta_b_), data_[j]);
+  for (int j : active_samples_) kin_.forward(composite(j, theta_b_), data_[j], frames_used_);
   g_.resize(num_constraints());
+  distance_gradients_.resize(static_cast<size_t>(clearance_rows()));
   for (int r = 0; r < clearance_rows(); ++r) {
     const BounceConstraint& c = working(r);
-    g_[r] = pair_clearance(
-        clearances_, c.pair,
-        sphere_center(data_[c.sample], clearances_.spheres()[clearances_.pairs()[c.pair].sphere]));
+    const ClearancePair& p = clearances_.pairs()[c.pair];
+    const Obstacle& o = clearances_.obstacles()[p.obstacle];
+    const CollisionSphere& sp = clearances_.spheres()[p.sphere];
+    // pair_clearance, keeping the distance's gradient for the Jacobian at this point.
+    const SignedDistance sd = signed_distance(o.shape, o.X_WO, sphere_center(data_[c.sample], sp));
+    g_[r] = sd.distance - sp.radius - p.clearance;
+    distance_gradients_[static_cast<size_t>(r)] = sd.gradient;
   }
   for (size_t i = 0; i < upright_samples_.size(); ++i)
     g_[clearance_rows() + static_cast<int>(i)] = clearances_.upright_value(data_[upright_samples_[i]]);
@@ -571,23 +585,28 @@ void BouncePostureProblem::constraints(Eigen::Ref<Eigen::VectorXd> g) { g = g_; 
 void BouncePostureProblem::evaluate_jacobians() {
   const int dof = kin_.dof();
   g_rows_.resize(static_cast<size_t>(num_constraints()));
-  Eigen::Matrix3Xd J(3, dof);
   for (size_t i = 0; i < upright_samples_.size(); ++i) {
     const int j = upright_samples_[i];
     Eigen::RowVectorXd row(dof);
     clearances_.upright_gradient(kin_, data_[j], row);
     g_rows_[static_cast<size_t>(clearance_rows()) + i] = shape_[j] * row;  // dq_j/dθ_b = s_j·I
   }
+  // One sphere Jacobian per (sample, sphere): a sphere's rows against several obstacles
+  // share it. Rows are in sample order, so the cache holds one sample's spheres at a time.
+  const auto n_spheres = clearances_.spheres().size();
+  sphere_jacobians_.resize(n_spheres, Eigen::Matrix3Xd(3, dof));
+  sphere_jacobian_sample_.assign(n_spheres, -1);
   for (int r = 0; r < clearance_rows(); ++r) {
     const BounceConstraint& c = working(r);
     const ClearancePair& p = clearances_.pairs()[c.pair];
-    const CollisionSphere& sp = clearances_.spheres()[p.sphere];
-    const Obstacle& o = clearances_.obstacles()[p.obstacle];
-    const KinematicsData& data = data_[c.sample];
-    const SignedDistance sd = signed_distance(o.shape, o.X_WO, sphere_center(data, sp));
-    sphere_jacobian(kin_, data, sp, J);
-    // dg/dθ_b = ∇dᵀ · J_centre(q_j) · s_j   (dq_j/dθ_b = s_j·I)
-    g_rows_[r] = shape_[c.sample] * (sd.gradient.transpose() * J);
+    const auto s = static_cast<size_t>(p.sphere);
+    Eigen::Matrix3Xd& Js = sphere_jacobians_[s];
+    if (sphere_jacobian_sample_[s] != c.sample) {
+      sphere_jacobian(kin_, data_[c.sample], clearances_.spheres()[s], Js);
+      sphere_jacobian_sample_[s] = c.sample;
+    }
+    // dg/dθ_b = ∇dᵀ · J_centre(q_j) · s_j   (dq_j/dθ_b = s_j·I), ∇d kept by new_point
+    g_rows_[r] = shape_[c.sample] * (distance_gradients_[static_cast<size_t>(r)].transpose() * Js);
   }
   jacobian_current_ = true;
 }

@@ -247,9 +247,14 @@ class BouncePostureProblem : public NlpProblem {
   // Cache of the current point.
   Eigen::VectorXd y_, theta_b_;
   std::vector<int> active_samples_;         // samples with at least one working constraint
+  std::vector<bool> frames_used_;           // frames the working rows read (forward())
   std::vector<KinematicsData> data_;        // per sample (only active ones are current)
   Eigen::VectorXd g_;                       // working constraints at y_
   std::vector<Eigen::RowVectorXd> g_rows_;  // dg/dθ_b of each working constraint (1 × dof)
+  std::vector<Eigen::Vector3d> distance_gradients_;  // ∇d of each working row at y_
+  // evaluate_jacobians' workspace: per sphere its Jacobian and the sample it is for (−1: none).
+  std::vector<Eigen::Matrix3Xd> sphere_jacobians_;
+  std::vector<int> sphere_jacobian_sample_;
   bool jacobian_current_ = false;
 };
 
