@@ -46,6 +46,7 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
   constexpr double kRoundoff = 1e-9;  // m, far above the rounding of g
   const std::optional<UprightConstraint>& upright = clearances.upright();
   Eigen::Matrix3Xd J_axis(3, kin.dof());
+  int min_pair = -1;  // the pair of out.min_clearance
   double tilt_prev = 0.0, rate_prev = 0.0;  // the previous sample's tilt (rad), |u̇| (rad/s)
   for (int i = 0; i <= intervals; ++i) {
     const double tau = static_cast<double>(i) / intervals;
@@ -84,11 +85,12 @@ PhaseCheck check_phase(const Phase& phase, int steps, int factor, const Kinemati
       travel_last[kk] = travel(pair);
       if (g < out.min_clearance) {
         out.min_clearance = g;
-        out.min_pair = clearances.pair_name(k);
+        min_pair = k;  // named once at the end (a name is a string built per call)
         out.min_time = t;
       }
     }
   }
+  if (min_pair >= 0) out.min_pair = clearances.pair_name(min_pair);
   // Joint limits hold between the samples too (the random stress found joints 2e-4 rad past a
   // limit between samples): an interval whose ends are within h²/8·(max|q̈| + h·max|jerk|) of
   // a limit — how far a joint can pass the chord — is bounded from both ends by the Taylor

@@ -92,9 +92,10 @@ void append_palm_speed(const Context& c, const Phase& p, int samples, std::vecto
   KinematicsData d = c.kin.make_data();
   Eigen::Matrix3Xd J(3, c.robot.dof());
   JointSample s;
+  const std::vector<bool> palm_chain = c.kin.frames_up_to({c.kin.key_frame(kPalm)});
   for (int i = out.empty() ? 0 : 1; i <= samples; ++i) {
     p.evaluate(p.duration() * i / samples, s);
-    c.kin.forward(s.q, d);
+    c.kin.forward(s.q, d, palm_chain);  // the palm's frames: all its Jacobian reads
     c.kin.key_point_jacobian(d, kPalm, J);
     out.push_back((J * s.qd).norm());
   }
