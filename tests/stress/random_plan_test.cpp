@@ -8,6 +8,9 @@
 //   HUMP_STRESS_MOVEMENTS (default 3, the whole pick → place → home task; 1 plans the pick only),
 //   HUMP_STRESS_DUMP=DIR writes the scenario file of every case that fails a check, or whose
 //   plan fails, to DIR/case_<i>.yaml (robot path absolute): a reproducer for `hump plan`.
+//   HUMP_STRESS_STOP=FILE: when FILE exists before a case, the run ends there and the summary
+//   covers the cases done (the same as a run of that many cases): a long run cut to the time
+//   there is, without losing it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -125,7 +128,14 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
   std::map<std::string, int> ok_by_movement, failures;
   std::vector<double> plan_ms, verify_ms, generate_ms;
   int scenarios_ok = 0, draws = 0;
-  for (int i = 0; i < cases; ++i) {
+  const char* stop_file = std::getenv("HUMP_STRESS_STOP");
+  int done = 0;
+  for (int i = 0; i < cases; ++i, ++done) {
+    if (stop_file && *stop_file && std::filesystem::exists(stop_file)) {
+      std::cout << "[ stress ] stopped by " << stop_file << " after " << i << " of " << cases
+                << " scenarios\n";
+      break;
+    }
     options.arm = i % 2 == 0 ? ArmSide::kRight : ArmSide::kLeft;
     const std::uint64_t s = scenario_seed(seed, static_cast<std::uint64_t>(i));
     const std::string label = "case " + std::to_string(i) + " (seed " + std::to_string(s) +
@@ -181,7 +191,7 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
   }
 
   // The distribution, for docs/random-scenarios.md.
-  std::cout << "[ stress ] " << cases << " scenarios (seed " << seed << ", " << movements
+  std::cout << "[ stress ] " << done << " scenarios (seed " << seed << ", " << movements
             << " movement(s) each), " << scenarios_ok << " planned completely; " << draws
             << " draws\n";
   for (const auto& [name, n] : ok_by_movement)
@@ -199,7 +209,7 @@ TEST(RandomStress, EveryPlannedMovementVerifiesAndEveryFailureIsExplained) {
 
   // Guards the generator's promise: most picks are feasible. A generator that made only
   // infeasible scenes would let every other check pass vacuously.
-  EXPECT_GE(ok_by_movement["pick"], cases / 2) << "picks planned";
+  EXPECT_GE(ok_by_movement["pick"], done / 2) << "picks planned";
 }
 
 }  // namespace
