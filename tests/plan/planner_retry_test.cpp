@@ -17,6 +17,12 @@ Problem scenario(const std::string& name) {
   return read_scenario_file(std::string(HUMP_SOURCE_DIR) + "/tests/data/scenarios/" + name + ".yaml");
 }
 
+// The plan passes verify (true geometry, limits, jumps, final poses), or the first finding.
+void expect_verifies(const Problem& problem, const Plan& plan) {
+  const VerifyReport report = verify_plan(problem, plan);
+  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+}
+
 // Regression (hump random --seed 4242, scenario 3): the paper's transport target posture of the
 // pick leads into an approach that brings the forearm 3.3 mm into the torso's clearance; the
 // movement failed there. Now a target posture from another start is taken, and the task plans
@@ -32,8 +38,7 @@ TEST(PlannerRetries, APickWhoseApproachFailsTakesAnotherTargetPosture) {
   int targets = 0;
   for (const NlpRecord& r : pick.nlps) targets += r.name == "target posture" ? 1 : 0;
   EXPECT_GT(targets, 3);
-  const VerifyReport report = verify_plan(problem, plan);
-  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+  expect_verifies(problem, plan);
 }
 
 // hump random --seed 4242, scenario 2: the move home cannot be planned (it reaches home through
@@ -69,8 +74,7 @@ void expect_transport_stops_before_the_approach(const Problem& problem, const Pl
   EXPECT_EQ(approach.trajectory.kind(), PhaseKind::kDirect);
   EXPECT_LT(transport.trajectory.end_state().qd.norm(), 1e-12);
   EXPECT_LT(approach.trajectory.start_state().qd.norm(), 1e-12);
-  const VerifyReport report = verify_plan(problem, plan);
-  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+  expect_verifies(problem, plan);
 }
 
 // Regression (hump random --seed 4242 --count 200, scenario 162): the direct transport handing
@@ -113,8 +117,7 @@ TEST(PlannerRetries, AMarginRetryWithoutTargetPostureLeavesTheViaPosturesTheirTu
   const MovementResult& pick = plan.movements[0];
   ASSERT_TRUE(pick.ok()) << pick.failure_phase << " (" << pick.failure_nlp() << "): " << pick.failure_reason;
   EXPECT_EQ(pick.strategy.rfind("via(", 0), 0u) << pick.strategy;
-  const VerifyReport report = verify_plan(problem, plan);
-  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+  expect_verifies(problem, plan);
 }
 
 // Regression (same run, scenario 179): the place's retreat grazed the table's clearance by
@@ -136,8 +139,7 @@ TEST(PlannerRetries, ARetreatThatGrazesAClearanceGetsABouncePosture) {
   const JointState next = plan.movements[2].phases.front().trajectory.start_state();
   EXPECT_LT((end.q - next.q).norm(), 1e-12);
   EXPECT_LT((end.qd - next.qd).norm(), 1e-12);
-  const VerifyReport report = verify_plan(problem, plan);
-  EXPECT_TRUE(report.clean()) << (report.violations().empty() ? "" : report.violations().front());
+  expect_verifies(problem, plan);
 }
 
 // Scenario 160 of the same run: the retreat's near miss is not cleared by a bounce; the movement
