@@ -23,6 +23,14 @@ void include_earlier_attempt(MovementResult& m, const MovementResult& earlier) {
   m.nlps_reused += earlier.nlps_reused;
 }
 
+// `m` stands, and `later`, an attempt at the same movement that did not replace it, was
+// planned after it: m's record includes what the later attempt cost (its NLPs after m's own).
+void include_later_attempt(MovementResult& m, const MovementResult& later) {
+  m.solve_ms += later.solve_ms;
+  m.nlps.insert(m.nlps.end(), later.nlps.begin(), later.nlps.end());
+  m.nlps_reused += later.nlps_reused;
+}
+
 // The failure the margin and the via-postures repairs take: the transport's bounce failed.
 bool bounce_failed(const MovementResult& m) { return m.failure == FailureKind::kBouncePosture; }
 
@@ -46,9 +54,7 @@ MovementResult plan_with_wider_margin(const Context& c, const MovementSpec& spec
     if (again.failure == FailureKind::kTargetPosture) {
       // No target posture keeps the wider margin (scenario 158 of seed 4242: 39.7 mm): the
       // bounce's failure stands, and the via-postures (layer 4) plan at the paper's margin.
-      m.solve_ms += again.solve_ms;
-      m.nlps.insert(m.nlps.end(), again.nlps.begin(), again.nlps.end());
-      m.nlps_reused += again.nlps_reused;
+      include_later_attempt(m, again);
       break;
     }
     include_earlier_attempt(again, m);
@@ -71,9 +77,7 @@ MovementResult plan_movement_repaired(const Context& c, const MovementSpec& spec
     include_earlier_attempt(again, m);
     return again;
   }
-  m.solve_ms += again.solve_ms;
-  m.nlps.insert(m.nlps.end(), again.nlps.begin(), again.nlps.end());
-  m.nlps_reused += again.nlps_reused;
+  include_later_attempt(m, again);
   m.failure_reason += "; through via-postures: " + again.failure_reason;
   return m;
 }

@@ -235,6 +235,16 @@ std::optional<TimedPhase> via_transport(const Context& c, const JointState& star
   return out;
 }
 
+// Repair (repair_policy.hpp, 1) of a bounce whose composite failed `check`: denser
+// constraints between the samples and a small margin, from the previous answer theta_b.
+void tighten_for_repair(BounceSpec& spec, const PhaseCheck& check, const Eigen::VectorXd& theta_b) {
+  spec.substeps = std::min(repair::kBounceMaxSubsteps, spec.substeps * repair::kBounceSubstepGrowth);
+  spec.constraint_floor +=
+      repair::kBounceFloorStep + std::max(0.0, -check.min_clearance) / repair::kBounceShortfallDivisor;
+  if (check.limit_time) spec.keep_from_limits = true;
+  spec.start_posture = theta_b;
+}
+
 // The transport: direct movement, and when it collides a bounce posture (Algorithm 1, 17–19),
 // then the dense check; a dense-check failure is repaired by denser constraints and a margin.
 std::optional<TimedPhase> plan_transport(const Context& c, const JointState& start,
@@ -293,11 +303,7 @@ std::optional<TimedPhase> plan_transport(const Context& c, const JointState& sta
     // margin, from the previous answer, on the direct movement of the new duration.
     direct = direct_of(t2->final_duration);
     spec.steps = t2->steps;
-    spec.substeps = std::min(repair::kBounceMaxSubsteps, spec.substeps * repair::kBounceSubstepGrowth);
-    spec.constraint_floor += repair::kBounceFloorStep +
-                             std::max(0.0, -out.check.min_clearance) / repair::kBounceShortfallDivisor;
-    if (out.check.limit_time) spec.keep_from_limits = true;
-    spec.start_posture = b.theta_b;
+    tighten_for_repair(spec, out.check, b.theta_b);
   }
   fail = {"transport", FailureKind::kBouncePosture,
           "dense check still fails after repair: " + out.check.reason, shortfall};
@@ -351,7 +357,7 @@ std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string&
     std::optional<Phase> q;
     std::optional<TimingResult> t2;
     PhaseCheck check;
-    // As the transport's repair: denser constraints and a small margin, from the last answer.
+    // Repaired as the transport's bounce (tighten_for_repair).
     for (int attempt = 0; attempt < repair::kLinearBounceAttempts && !q; ++attempt) {
       bool reused = false;
       const BounceResult r =
@@ -377,11 +383,7 @@ std::optional<TimedPhase> plan_linear_phase(const Context& c, const std::string&
       const Phase candidate = composite_of(t2->final_duration);
       check = check_phase(candidate, t2->steps, factor, c.kin, cs, c.robot.q_min, c.robot.q_max);
       if (check.ok) q = candidate;
-      spec.substeps = std::min(repair::kBounceMaxSubsteps, spec.substeps * repair::kBounceSubstepGrowth);
-      spec.constraint_floor +=
-          repair::kBounceFloorStep + std::max(0.0, -check.min_clearance) / repair::kBounceShortfallDivisor;
-      if (check.limit_time) spec.keep_from_limits = true;
-      spec.start_posture = r.theta_b;
+      else tighten_for_repair(spec, check, r.theta_b);
     }
     if (!q) {
       fail.reason += "; with a bounce posture: " + check.reason;
